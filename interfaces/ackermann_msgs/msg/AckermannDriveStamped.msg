@@ -1,0 +1,4 @@
+# Time-stamped Ackermann driving command (same fields as upstream).
+
+std_msgs/Header header
+AckermannDrive drive

@@ -1,0 +1,1 @@
+"""Paper experiments (Tables I and II), latency benchmark, tables and figures."""

@@ -1,0 +1,1 @@
+"""Subcommands of ``uge-mpc`` (see ``uge_mpc_ros.cli``)."""

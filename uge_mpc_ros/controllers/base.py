@@ -1,0 +1,246 @@
+"""The interface every controller implements, and what they share.
+
+``optimise`` runs one iteration at a fixed state (trajectory-optimisation mode); ``step``
+is an MPC step: one iteration, then the nominal sequence shifts by one control.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field, fields
+from typing import ClassVar
+
+import numpy as np
+
+from ..cost import CostConfig, CostResult, trajectory_cost
+from ..costmap import Costmap
+from ..dynamics import BicycleModel, VehicleConfig
+
+
+class BudgetError(ValueError):
+    """A configuration would roll out more trajectories per step than ``sample_budget``."""
+
+
+@dataclass(frozen=True)
+class SamplerConfig:
+    """Settings every sampling controller has. Subclasses add their own."""
+
+    horizon: int = 80  # control steps (4 s at dt = 0.05)
+    dt: float = 0.05
+    sample_budget: int = 512
+    temperature: float = 1e-3  # lambda of the softmax weights exp(-(J - J_min) / lambda)
+    noise_std: tuple[float, float] = (1.0, math.radians(10.0))  # Sigma_u = diag(std^2)
+    include_nominal: bool = True  # the unperturbed sequence is one of the weighted samples
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.horizon, int) and self.horizon >= 2):
+            raise ValueError(f"horizon={self.horizon!r} must be an integer >= 2")
+        if not (self.dt > 0 and math.isfinite(self.dt)):
+            raise ValueError(f"dt={self.dt!r} must be > 0")
+        if not (isinstance(self.sample_budget, int) and self.sample_budget >= 1):
+            raise ValueError(f"sample_budget={self.sample_budget!r} must be a positive integer")
+        if not (self.temperature > 0 and math.isfinite(self.temperature)):
+            raise ValueError(f"temperature={self.temperature!r} must be > 0")
+        if len(self.noise_std) != 2 or not all(s > 0 and math.isfinite(s) for s in self.noise_std):
+            raise ValueError(f"noise_std={self.noise_std!r} must be two positive numbers")
+        used, arithmetic = self.rollouts_per_step()
+        if used > self.sample_budget:
+            raise BudgetError(
+                f"{type(self).__name__}: {arithmetic} = {used} rollouts per step exceeds "
+                f"sample_budget={self.sample_budget}"
+            )
+
+    def rollouts_per_step(self) -> tuple[int, str]:
+        """(count, the arithmetic behind it). The +1 is the nominal rolled out for the plan."""
+        raise NotImplementedError
+
+    def replace(self, **changes) -> "SamplerConfig":
+        """A validated copy with some fields changed."""
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        values.update(changes)
+        return type(self)(**values)
+
+
+@dataclass
+class Plan:
+    """What one controller iteration returns."""
+
+    command: np.ndarray  # (2,) [v, delta] to apply now
+    controls: np.ndarray  # (T, 2) the nominal sequence after the update (before any shift)
+    states: np.ndarray  # (T+1, 3) that nominal rolled out without noise
+    cost: float  # J of the nominal
+    collided: bool  # the nominal's footprint hits an obstacle of the costmap
+    reached: bool  # the nominal enters the goal region before any collision
+    rollouts: int  # trajectories rolled through the dynamics in this iteration
+    compute_s: float = 0.0
+    candidates: np.ndarray | None = None  # (K, T+1, 3) trajectories worth drawing
+    candidate_costs: np.ndarray | None = None  # (K,)
+    candidate_covariances: np.ndarray | None = None  # (K, T+1, 6) for uncertainty ellipses
+    info: dict = field(default_factory=dict)
+
+
+class Controller(ABC):
+    """Base class: owns the model, the seeded generator, the nominal sequence and the count."""
+
+    name: ClassVar[str]
+    config_type: ClassVar[type[SamplerConfig]]
+
+    def __init__(
+        self,
+        config: SamplerConfig | None = None,
+        vehicle: VehicleConfig = VehicleConfig(),
+        cost: CostConfig = CostConfig(),
+    ) -> None:
+        config = config if config is not None else self.config_type()
+        if not isinstance(config, self.config_type):
+            raise TypeError(f"{self.name} needs a {self.config_type.__name__}, got {type(config).__name__}")
+        self.config = config
+        self.vehicle = vehicle
+        self.cost_config = cost
+        self.model = BicycleModel(vehicle, config.dt)
+        self.noise_std = np.asarray(config.noise_std, dtype=float)
+        self.rng = np.random.default_rng(config.seed)
+        self.rollouts = 0
+        self.nominal = np.zeros((config.horizon, 2))
+        self.reset()
+
+    # -- public API ---------------------------------------------------------------------------
+    def reset(self, nominal: np.ndarray | None = None, seed: int | None = None) -> None:
+        """Start over from a nominal sequence (default: standing still), optionally reseeded."""
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        if nominal is None:
+            nominal = np.zeros((self.config.horizon, 2))
+        nominal = np.asarray(nominal, dtype=float)
+        if nominal.shape != (self.config.horizon, 2) or not np.isfinite(nominal).all():
+            raise ValueError(
+                f"nominal must be a finite ({self.config.horizon}, 2) array, got shape {nominal.shape}"
+            )
+        self.nominal = self.model.clip(nominal)
+        self._reset_method()
+
+    def optimise(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> Plan:
+        """One iteration at ``state`` without shifting (trajectory-optimisation mode)."""
+        state = np.asarray(state, dtype=float)
+        goal = np.asarray(goal, dtype=float)[:2]
+        if state.shape != (3,) or not np.isfinite(state).all():
+            raise ValueError(f"state must be 3 finite numbers, got {state!r}")
+        if not np.isfinite(goal).all():
+            raise ValueError(f"goal must be finite, got {goal!r}")
+        start = time.perf_counter()
+        self.rollouts = 0
+        info = self._iterate(state, costmap, goal)
+        plan = self._plan(state, costmap, goal, info)
+        plan.compute_s = time.perf_counter() - start
+        return plan
+
+    def step(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> Plan:
+        """One MPC step: optimise, then shift the warm start by one control."""
+        plan = self.optimise(state, costmap, goal)
+        self.shift()
+        return plan
+
+    def shift(self) -> None:
+        self.nominal = _shifted(self.nominal)
+        self._shift_method()
+
+    # -- for subclasses -----------------------------------------------------------------------
+    @abstractmethod
+    def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
+        """Update ``self.nominal`` (and any method state); return drawing info for the plan."""
+
+    def _reset_method(self) -> None:
+        """Reset method-specific state after ``self.nominal`` changed."""
+
+    def _shift_method(self) -> None:
+        """Shift method-specific sequences (particles, components)."""
+
+    def noise(self, shape: tuple[int, ...]) -> np.ndarray:
+        """Gaussian control perturbations (..., T, 2) with std ``noise_std``."""
+        return self.rng.standard_normal(shape + (self.config.horizon, 2)) * self.noise_std
+
+    def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
+        """Counted rollout of (already clipped) controls (B, T, 2)."""
+        self.rollouts += controls.shape[0]
+        return self.model.rollout(state, controls)
+
+    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray) -> CostResult:
+        return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std)
+
+    def _plan(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray, info: dict) -> Plan:
+        controls = self.nominal
+        states = self.rollout(state, controls[None])
+        result = self.evaluate(states, controls[None], costmap, goal)
+        return Plan(
+            command=controls[0].copy(),
+            controls=controls.copy(),
+            states=states[0],
+            cost=float(result.total[0]),
+            collided=bool(result.collided[0]),
+            reached=bool(result.reached[0]),
+            rollouts=self.rollouts,
+            candidates=info.pop("candidates", None),
+            candidate_costs=info.pop("candidate_costs", None),
+            candidate_covariances=info.pop("candidate_covariances", None),
+            info=info,
+        )
+
+
+def _shifted(sequence: np.ndarray) -> np.ndarray:
+    """Drop the first control along axis -2 and repeat the last one."""
+    out = np.empty_like(sequence)
+    out[..., :-1, :] = sequence[..., 1:, :]
+    out[..., -1, :] = sequence[..., -1, :]
+    return out
+
+
+def softmax_weights(costs: np.ndarray, temperature: float, axis: int = -1) -> np.ndarray:
+    """exp(-(J - J_min)/lambda), normalised; infinite costs get weight 0."""
+    costs = np.where(np.isfinite(costs), costs, np.inf)
+    j_min = np.min(costs, axis=axis, keepdims=True)
+    if not np.isfinite(j_min).all():
+        raise FloatingPointError("every sample has a non-finite cost")
+    w = np.exp(-(costs - j_min) / temperature)
+    return w / w.sum(axis=axis, keepdims=True)
+
+
+def log_mean_exp(values: np.ndarray, axis: int = -1) -> np.ndarray:
+    top = values.max(axis=axis, keepdims=True)
+    return (top + np.log(np.mean(np.exp(values - top), axis=axis, keepdims=True))).squeeze(axis)
+
+
+def mppi_update(
+    controller: Controller,
+    state: np.ndarray,
+    mean: np.ndarray,
+    costmap: Costmap,
+    goal: np.ndarray,
+    num_samples: int,
+    noise: np.ndarray | None = None,
+    nominal_cost: float | None = None,
+) -> dict:
+    """One MPPI update around ``mean`` (T, 2): returns the new mean and the samples.
+
+    With ``include_nominal`` the unperturbed mean joins the weighted average: rolled out as
+    one of the ``num_samples`` unless its cost is already known (``nominal_cost``).
+    """
+    cfg = controller.config
+    if noise is None:
+        noise = controller.noise((num_samples,))
+    if cfg.include_nominal and nominal_cost is None:
+        noise[0] = 0.0
+    samples = controller.model.clip(mean + noise)
+    states = controller.rollout(state, samples)
+    rolled_costs = controller.evaluate(states, samples, costmap, goal).total
+    costs = rolled_costs
+    if cfg.include_nominal and nominal_cost is not None:
+        samples = np.concatenate([mean[None], samples])
+        costs = np.concatenate([[nominal_cost], rolled_costs])
+    weights = softmax_weights(costs, cfg.temperature)
+    new_mean = np.tensordot(weights, samples, axes=1)
+    # states / rolled_costs: the trajectories actually rolled out here, for drawing.
+    return {"mean": new_mean, "costs": costs, "weights": weights,
+            "states": states, "rolled_costs": rolled_costs}

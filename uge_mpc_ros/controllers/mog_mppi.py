@@ -1,0 +1,91 @@
+"""MoG-MPPI: a mixture of Gaussian components, each updated as an MPPI.
+
+Component weights are the log-mean-exp of -J/lambda over its samples; the best component is
+executed. Components are independent apart from sharing the warm start.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..costmap import Costmap
+from .base import Controller, SamplerConfig, _shifted, log_mean_exp, softmax_weights
+
+
+@dataclass(frozen=True)
+class MogMppiConfig(SamplerConfig):
+    num_components: int = 16
+    samples_per_component: int = 0  # 0: fill the budget, (budget - 1) // components
+
+    @property
+    def per_component(self) -> int:
+        return self.samples_per_component or (self.sample_budget - 1) // self.num_components
+
+    def rollouts_per_step(self) -> tuple[int, str]:
+        if self.num_components < 1 or self.samples_per_component < 0:
+            raise ValueError(f"num_components={self.num_components} must be >= 1, samples >= 0")
+        if self.per_component < 1:
+            raise ValueError(f"sample_budget={self.sample_budget} leaves no sample for {self.num_components} components")
+        c, s = self.num_components, self.per_component
+        return c * s + 1, f"{c} components x {s} samples + 1 plan"
+
+
+def spread_around(controller: Controller, nominal: np.ndarray, count: int) -> np.ndarray:
+    """``count`` sequences: the nominal and count - 1 draws from N(nominal, Sigma_u).
+
+    Identical initial components would receive identical updates in expectation (and SVGD
+    particles would never repel); drawing them from the sampling distribution breaks the tie.
+    """
+    out = np.repeat(nominal[None], count, axis=0)
+    out[1:] = controller.model.clip(nominal + controller.noise((count - 1,)))
+    return out
+
+
+def sample_groups(controller: Controller, means: np.ndarray, per_group: int) -> np.ndarray:
+    """Clipped samples (G, S, T, 2) around each of the means (G, T, 2)."""
+    noise = controller.noise((means.shape[0], per_group))
+    if controller.config.include_nominal:
+        noise[:, 0] = 0.0
+    return controller.model.clip(means[:, None] + noise)
+
+
+def score_groups(controller: Controller, state: np.ndarray, samples: np.ndarray, costmap: Costmap,
+                 goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Roll out and cost (G, S, T, 2) samples: states (G, S, T+1, 3) and costs (G, S)."""
+    groups, per_group = samples.shape[:2]
+    flat = samples.reshape((groups * per_group,) + samples.shape[2:])
+    states = controller.rollout(state, flat)
+    costs = controller.evaluate(states, flat, costmap, goal).total
+    return states.reshape((groups, per_group) + states.shape[1:]), costs.reshape(groups, per_group)
+
+
+def best_of_groups(states: np.ndarray, costs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The cheapest sample of each group, for drawing."""
+    idx = costs.argmin(axis=1)
+    rows = np.arange(costs.shape[0])
+    return states[rows, idx], costs[rows, idx]
+
+
+class MogMppi(Controller):
+    name = "mog_mppi"
+    config_type = MogMppiConfig
+
+    def _reset_method(self) -> None:
+        self.means = spread_around(self, self.nominal, self.config.num_components)
+
+    def _shift_method(self) -> None:
+        self.means = _shifted(self.means)
+
+    def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
+        cfg: MogMppiConfig = self.config
+        samples = sample_groups(self, self.means, cfg.per_component)
+        states, costs = score_groups(self, state, samples, costmap, goal)
+        weights = softmax_weights(costs, cfg.temperature, axis=1)
+        self.means = self.model.clip(np.einsum("gs,gstk->gtk", weights, samples))
+        log_weights = log_mean_exp(-(costs - costs.min()) / cfg.temperature, axis=1)
+        best = int(np.argmax(log_weights))
+        self.nominal = self.means[best].copy()
+        drawn, drawn_costs = best_of_groups(states, costs)
+        return {"candidates": drawn, "candidate_costs": drawn_costs, "best_component": best}

@@ -1,0 +1,108 @@
+"""UGE-TO (Alg. 1) and UGE-MPC (Alg. 2): uncertainty-guided exploratory trajectory optimisation.
+
+N particles (particle 1 is the nominal itself) are represented as Gaussian trajectory
+distributions: noise-free rollout as the mean, covariance propagated through the linearised
+bicycle model. For K iterations each particle i >= 2 draws M perturbed candidates and keeps the
+one whose distribution overlaps least (max summed squared Hellinger distance) with the other
+particles of the previous iteration. UGE-MPC then takes the cheapest particle as the nominal
+and runs one MPPI update with L samples around it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..costmap import Costmap
+from ..gaussian import hellinger_sq, log_bhattacharyya, log_det, propagate_covariances
+from .base import Controller, SamplerConfig, mppi_update
+
+# Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between two
+# particles a few decimetres apart stays below 1 in float64 over 81 steps (so the score is
+# informative), small enough that it still separates trajectories (test_uge.py checks both).
+DEFAULT_Q = (0.05, 0.05, 0.002)
+
+
+@dataclass(frozen=True)
+class UgeConfig(SamplerConfig):
+    num_particles: int = 6  # N, including the nominal
+    iterations: int = 8  # K separation iterations
+    candidates_per_particle: int = 0  # M; 0: the most that fits the budget
+    mppi_samples: int = 126  # L
+    process_noise: tuple[float, float, float] = DEFAULT_Q
+    separation: bool = True  # False: the ablation "UGE without separation"
+
+    @property
+    def candidates(self) -> int:
+        if self.candidates_per_particle:
+            return self.candidates_per_particle
+        spare = self.sample_budget - self.num_particles - self.mppi_samples - 1
+        per = self.iterations * (self.num_particles - 1)
+        return max(spare // per, 1) if per > 0 else 0
+
+    def rollouts_per_step(self) -> tuple[int, str]:
+        n, k, l = self.num_particles, self.iterations, self.mppi_samples
+        if n < 2 or k < 0 or l < 1 or self.candidates_per_particle < 0:
+            raise ValueError(
+                f"need num_particles >= 2 (got {n}), iterations >= 0 (got {k}), mppi_samples >= 1 (got {l})"
+            )
+        if len(self.process_noise) != 3 or not all(q > 0 and math.isfinite(q) for q in self.process_noise):
+            raise ValueError(f"process_noise={self.process_noise!r} must be three positive variances")
+        m = self.candidates
+        used = n + k * (n - 1) * m + l + 1
+        return used, f"{n} particles + {k} iterations x {n - 1} particles x {m} candidates + {l} MPPI samples + 1 plan"
+
+
+class UgeMpc(Controller):
+    name = "uge"
+    config_type = UgeConfig
+
+    def distributions(self, state: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Means (B, T+1, 3) and covariances (B, T+1, 6) of controls (B, T, 2)."""
+        states = self.rollout(state, controls)
+        a, b = self.model.jacobian_terms(states, controls)
+        return states, propagate_covariances(a, b, np.asarray(self.config.process_noise))
+
+    def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
+        cfg: UgeConfig = self.config
+        n, m = cfg.num_particles, cfg.candidates
+        particles = np.empty((n, cfg.horizon, 2))
+        particles[0] = self.nominal
+        particles[1:] = self.model.clip(self.nominal + self.noise((n - 1,)))
+        means, covs = self.distributions(state, particles)
+        if not cfg.separation:
+            return particles, means, covs
+        others = ~np.eye(n, dtype=bool)[1:]  # (N-1, N): particle i+1 is scored against n != i+1
+        for _ in range(cfg.iterations):
+            cands = self.model.clip(particles[1:, None] + self.noise((n - 1, m)))
+            c_means, c_covs = self.distributions(state, cands.reshape(-1, cfg.horizon, 2))
+            c_means = c_means.reshape(n - 1, m, 1, -1, 3)
+            c_covs = c_covs.reshape(n - 1, m, 1, -1, 6)
+            log_bc = log_bhattacharyya(
+                c_means, c_covs, means[None, None], covs[None, None],
+                logdet_a=log_det(c_covs), logdet_b=log_det(covs)[None, None],
+            )  # (N-1, M, N)
+            mask = others[:, None, :]
+            score = np.where(mask, hellinger_sq(log_bc), 0.0).sum(axis=-1)
+            # When H^2 saturates at 1 every candidate ties: break ties by the Bhattacharyya distance.
+            tie_break = np.where(mask, -log_bc, 0.0).sum(axis=-1)
+            best = np.lexsort((tie_break, score), axis=-1)[:, -1]
+            rows = np.arange(n - 1)
+            particles[1:] = cands[rows, best]
+            means = np.concatenate([means[:1], c_means[rows, best, 0]])
+            covs = np.concatenate([covs[:1], c_covs[rows, best, 0]])
+        return particles, means, covs
+
+    def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
+        cfg: UgeConfig = self.config
+        particles, means, covs = self.separate(state)
+        costs = self.evaluate(means, particles, costmap, goal).total
+        best = int(np.argmin(costs))
+        out = mppi_update(self, state, particles[best], costmap, goal, cfg.mppi_samples,
+                          nominal_cost=float(costs[best]))
+        self.nominal = self.model.clip(out["mean"])
+        return {"candidates": means, "candidate_costs": costs, "candidate_covariances": covs,
+                "best_particle": best, "particle_controls": particles}

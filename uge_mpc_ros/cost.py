@@ -1,0 +1,85 @@
+"""The trajectory cost of the paper (eq. cost_function_unified), vectorised over a batch.
+
+J = sum_{t <= end} C_state(x_t) + lambda_u sum_{t < end} C_u(u_t), where ``end`` is the first
+state inside the goal region (cost accumulation stops there; its C_state is the terminal cost)
+or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal|| before the first colliding
+state, and lambda_obs C_collided + lambda_dist d_c from it on, with d_c frozen at that state.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .costmap import Costmap
+
+
+@dataclass(frozen=True)
+class CostConfig:
+    lambda_obs: float = 1e3  # MPC setting; trajectory optimisation uses 50
+    lambda_dist: float = 10.0
+    lambda_u: float = 0.0  # action regulariser, 0 in the paper's experiments
+    c_collided: float = 1e3
+    goal_radius: float = 0.25
+
+    def __post_init__(self) -> None:
+        for name in ("lambda_obs", "lambda_dist", "lambda_u", "c_collided"):
+            value = getattr(self, name)
+            if not (value >= 0 and math.isfinite(value)):
+                raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
+        if not (self.goal_radius > 0 and math.isfinite(self.goal_radius)):
+            raise ValueError(f"CostConfig.goal_radius={self.goal_radius!r} must be > 0")
+
+
+@dataclass
+class CostResult:
+    total: np.ndarray  # (B,) J per trajectory
+    collided: np.ndarray  # (B,) bool: some state (before reaching the goal) collides
+    reached: np.ndarray  # (B,) bool: enters the goal region before any collision
+    end_index: np.ndarray  # (B,) last state that counts (goal state or T)
+    min_goal_distance: np.ndarray  # (B,) over the counted states
+
+
+def trajectory_cost(
+    states: np.ndarray,
+    controls: np.ndarray,
+    costmap: Costmap,
+    goal: np.ndarray,
+    config: CostConfig,
+    control_scale: np.ndarray | None = None,
+) -> CostResult:
+    """Cost of states (B, T+1, 3) driven by controls (B, T, 2) towards goal (2,).
+
+    ``control_scale`` (2,) normalises the control-rate regulariser C_u = ||du / scale||^2.
+    """
+    batch, steps = states.shape[0], states.shape[1]
+    obs = costmap.footprint_cost(states)
+    dist = np.hypot(states[..., 0] - goal[0], states[..., 1] - goal[1])
+    hit = obs >= 1.0
+    in_goal = dist <= config.goal_radius
+    never = steps  # index past the last state
+    first_hit = np.where(hit.any(axis=1), hit.argmax(axis=1), never)
+    first_goal = np.where(in_goal.any(axis=1), in_goal.argmax(axis=1), never)
+    reached = first_goal < first_hit  # a colliding state in the goal region is a collision
+    end = np.where(reached, first_goal, steps - 1)
+
+    t = np.arange(steps)
+    stage = config.lambda_obs * obs + config.lambda_dist * dist
+    latched = first_hit[:, None] <= t
+    if latched.any():
+        d_c = dist[np.arange(batch), np.minimum(first_hit, steps - 1)]
+        frozen = config.lambda_obs * config.c_collided + config.lambda_dist * d_c
+        stage = np.where(latched, frozen[:, None], stage)
+    counted = t <= end[:, None]
+    total = np.where(counted, stage, 0.0).sum(axis=1)
+
+    if config.lambda_u > 0 and controls.shape[1] > 1:
+        scale = np.ones(2) if control_scale is None else np.asarray(control_scale)
+        rate = (np.diff(controls, axis=1) / scale) ** 2  # (B, T-1, 2): rate before step t+1
+        rate_cost = rate.sum(axis=-1)
+        total = total + config.lambda_u * np.where(t[1:-1] < end[:, None], rate_cost, 0.0).sum(axis=1)
+
+    min_dist = np.where(counted, dist, np.inf).min(axis=1)
+    return CostResult(total, first_hit < never, reached, end, min_dist)

@@ -1,0 +1,131 @@
+"""Batched kinematic bicycle model (state [x, y, theta], control [v, delta]).
+
+Explicit Euler at ``dt``; the reference point is the rear axle. Because Euler integrates
+theta first and x, y from the *previous* heading, a whole batch of rollouts is three cumulative
+sums: no Python loop over time steps.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class VehicleConfig:
+    """Geometry and limits of the 1/5-scale truck (all SI units, angles in radians)."""
+
+    wheelbase: float = 0.50
+    length: float = 0.80  # footprint rectangle along the heading
+    width: float = 0.50
+    footprint_offset: float = 0.25  # footprint centre ahead of the rear axle (reference point)
+    v_min: float = 0.0
+    v_max: float = 4.0
+    max_steer: float = math.radians(30.0)
+    allow_reverse: bool = False
+
+    def __post_init__(self) -> None:
+        checks = {
+            "wheelbase": self.wheelbase > 0,
+            "length": self.length > 0,
+            "width": self.width > 0,
+            "max_steer": 0 < self.max_steer < math.pi / 2,
+            "v_max": self.v_max > 0 and math.isfinite(self.v_max),
+            "v_min": self.v_min <= self.v_max and math.isfinite(self.v_min),
+        }
+        for name, ok in checks.items():
+            if not ok:
+                raise ValueError(f"VehicleConfig.{name}={getattr(self, name)!r} is invalid")
+        if self.v_min < 0 and not self.allow_reverse:
+            raise ValueError(
+                f"VehicleConfig.v_min={self.v_min} < 0 needs allow_reverse=True"
+            )
+
+    @property
+    def speed_low(self) -> float:
+        """Lowest commanded speed: ``v_min``, but never below 0 without reverse."""
+        return self.v_min if self.allow_reverse else max(self.v_min, 0.0)
+
+    @property
+    def min_turn_radius(self) -> float:
+        return self.wheelbase / math.tan(self.max_steer)
+
+    def footprint_corners(self) -> np.ndarray:
+        """(4, 2) footprint corners in the body frame (x forward), counter-clockwise."""
+        half_l, half_w, c = self.length / 2, self.width / 2, self.footprint_offset
+        return np.array(
+            [[c - half_l, -half_w], [c + half_l, -half_w], [c + half_l, half_w], [c - half_l, half_w]]
+        )
+
+
+class BicycleModel:
+    """Kinematic bicycle with control clipping, batched rollouts and the state Jacobian."""
+
+    def __init__(self, vehicle: VehicleConfig, dt: float) -> None:
+        if not (dt > 0 and math.isfinite(dt)):
+            raise ValueError(f"model dt={dt!r} must be a positive number of seconds")
+        self.vehicle = vehicle
+        self.dt = float(dt)
+        self.lower = np.array([vehicle.speed_low, -vehicle.max_steer])
+        self.upper = np.array([vehicle.v_max, vehicle.max_steer])
+
+    def clip(self, controls: np.ndarray) -> np.ndarray:
+        """Clip controls (..., 2) to the vehicle limits (returns a new array)."""
+        return np.clip(controls, self.lower, self.upper)
+
+    def step(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
+        """One Euler step for states (..., 3) and (already clipped) controls (..., 2)."""
+        x, y, th = state[..., 0], state[..., 1], state[..., 2]
+        v, delta = control[..., 0], control[..., 1]
+        dt = self.dt
+        return np.stack(
+            [
+                x + v * np.cos(th) * dt,
+                y + v * np.sin(th) * dt,
+                th + v * np.tan(delta) / self.vehicle.wheelbase * dt,
+            ],
+            axis=-1,
+        )
+
+    def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
+        """Roll out (already clipped) controls (B, T, 2) from one state (3,): states (B, T+1, 3).
+
+        theta_{t+1} = theta_t + v_t tan(delta_t)/L dt and x_{t+1} = x_t + v_t cos(theta_t) dt,
+        so theta is a cumulative sum of yaw increments and x, y are cumulative sums over the
+        headings *before* each step.
+        """
+        controls = np.asarray(controls, dtype=float)
+        batch, horizon = controls.shape[0], controls.shape[1]
+        v, delta = controls[..., 0], controls[..., 1]
+        dt = self.dt
+        states = np.empty((batch, horizon + 1, 3))
+        states[:, 0, :] = state
+        np.cumsum(v * np.tan(delta) * (dt / self.vehicle.wheelbase), axis=1, out=states[:, 1:, 2])
+        states[:, 1:, 2] += state[2]
+        heading = states[:, :-1, 2]
+        vdt = v * dt
+        np.cumsum(vdt * np.cos(heading), axis=1, out=states[:, 1:, 0])
+        np.cumsum(vdt * np.sin(heading), axis=1, out=states[:, 1:, 1])
+        states[:, 1:, 0] += state[0]
+        states[:, 1:, 1] += state[1]
+        return states
+
+    def jacobian_terms(self, states: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The non-trivial column of A_t = I + c_t e_theta^T: (a_t, b_t) = (-v sin th dt, v cos th dt).
+
+        states (B, T+1, 3), controls (B, T, 2) -> two (B, T) arrays.
+        """
+        vdt = controls[..., 0] * self.dt
+        heading = states[:, :-1, 2]
+        return -vdt * np.sin(heading), vdt * np.cos(heading)
+
+    def jacobian(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
+        """Full 3x3 state Jacobian df/dx at (..., 3), (..., 2): (..., 3, 3)."""
+        a_col = np.zeros(state.shape[:-1] + (3, 3))
+        a_col[..., 0, 0] = a_col[..., 1, 1] = a_col[..., 2, 2] = 1.0
+        vdt = control[..., 0] * self.dt
+        a_col[..., 0, 2] = -vdt * np.sin(state[..., 2])
+        a_col[..., 1, 2] = vdt * np.cos(state[..., 2])
+        return a_col
