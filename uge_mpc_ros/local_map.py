@@ -1,0 +1,166 @@
+"""A rolling, robot-centred local costmap built only from 2D laser scans (unknown map).
+
+The grid is fixed in the odom frame and scrolls by whole cells as the robot moves, so a cell
+keeps its evidence while it stays in the window. Each scan clears the cells along every ray
+(log-odds miss) and marks the cell of every return (log-odds hit); cells leaving the window are
+forgotten and new ones start unknown, which the controller treats as free.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .costmap import CircleFootprint, Costmap, InflationConfig
+from .dynamics import VehicleConfig
+
+
+@dataclass(frozen=True)
+class LocalMapConfig:
+    size: float = 20.0  # window edge (m); the LiDAR sees 10 m, so +-10 m around the robot
+    resolution: float = 0.1
+    hit_log_odds: float = 0.9
+    miss_log_odds: float = -0.4
+    min_log_odds: float = -2.0
+    max_log_odds: float = 3.5
+    occupied_log_odds: float = 0.5  # a cell is an obstacle above this evidence
+    clear_on_no_return: bool = True  # an inf range clears its ray up to range_max
+    inflation: InflationConfig = InflationConfig()
+
+    def __post_init__(self) -> None:
+        if not (self.resolution > 0 and self.size >= 4 * self.resolution):
+            raise ValueError(f"local map size={self.size} / resolution={self.resolution} are invalid")
+        if not (self.hit_log_odds > 0 > self.miss_log_odds):
+            raise ValueError("hit_log_odds must be > 0 and miss_log_odds < 0")
+        if not (self.min_log_odds < self.occupied_log_odds < self.max_log_odds):
+            raise ValueError("need min_log_odds < occupied_log_odds < max_log_odds")
+
+    @property
+    def cells(self) -> int:
+        return int(math.ceil(self.size / self.resolution))
+
+
+@dataclass
+class ScanStats:
+    """What one update did with the beams it was given."""
+
+    beams: int = 0
+    hits: int = 0
+    no_return: int = 0
+    invalid: int = 0  # NaN, negative, zero or below range_min
+
+
+class RollingCostmap:
+    def __init__(self, config: LocalMapConfig = LocalMapConfig(), vehicle: VehicleConfig = VehicleConfig()) -> None:
+        self.config = config
+        self.footprint = CircleFootprint.covering(vehicle)
+        n = config.cells
+        self.log_odds = np.zeros((n, n), dtype=np.float32)
+        self.origin_cell = None  # (col, row) of the window's lower-left cell in the global cell lattice
+        self._cached: Costmap | None = None
+
+    # -- window ---------------------------------------------------------------------------------
+    def _recentre(self, x: float, y: float) -> None:
+        res, n = self.config.resolution, self.config.cells
+        target = np.array([math.floor(x / res) - n // 2, math.floor(y / res) - n // 2])
+        if self.origin_cell is None:
+            self.origin_cell = target
+            return
+        shift = target - self.origin_cell
+        if not shift.any():
+            return
+        dc, dr = int(shift[0]), int(shift[1])
+        moved = np.zeros_like(self.log_odds)
+        if abs(dc) < n and abs(dr) < n:
+            src_r = slice(max(dr, 0), n + min(dr, 0))
+            dst_r = slice(max(-dr, 0), n + min(-dr, 0))
+            src_c = slice(max(dc, 0), n + min(dc, 0))
+            dst_c = slice(max(-dc, 0), n + min(-dc, 0))
+            moved[dst_r, dst_c] = self.log_odds[src_r, src_c]
+        self.log_odds = moved
+        self.origin_cell = target
+        self._cached = None
+
+    @property
+    def origin(self) -> np.ndarray:
+        return self.origin_cell * self.config.resolution
+
+    # -- updates --------------------------------------------------------------------------------
+    def update(
+        self,
+        pose: np.ndarray,
+        ranges: np.ndarray,
+        angle_min: float,
+        angle_increment: float,
+        range_min: float,
+        range_max: float,
+        sensor_offset: float = 0.0,
+    ) -> ScanStats:
+        """Fuse one scan taken at ``pose`` (x, y, theta); the sensor sits ``sensor_offset`` ahead."""
+        pose = np.asarray(pose, dtype=float)
+        ranges = np.asarray(ranges, dtype=float).ravel()
+        if pose.shape != (3,) or not np.isfinite(pose).all():
+            raise ValueError(f"scan pose must be 3 finite numbers, got {pose!r}")
+        if not (math.isfinite(angle_min) and math.isfinite(angle_increment) and angle_increment > 0):
+            raise ValueError(f"angle_increment={angle_increment!r} must be a positive number")
+        if not (math.isfinite(range_max) and range_max > 0 and 0 <= range_min < range_max):
+            raise ValueError(f"range limits [{range_min!r}, {range_max!r}] are invalid")
+        self._recentre(pose[0], pose[1])
+        stats = ScanStats(beams=ranges.size)
+        if ranges.size == 0:
+            return stats
+        cfg, res, n = self.config, self.config.resolution, self.config.cells
+        sx = pose[0] + sensor_offset * math.cos(pose[2])
+        sy = pose[1] + sensor_offset * math.sin(pose[2])
+        angles = pose[2] + angle_min + angle_increment * np.arange(ranges.size)
+
+        finite = np.isfinite(ranges)
+        hit = finite & (ranges >= max(range_min, 1e-6)) & (ranges <= range_max)
+        no_return = (np.isposinf(ranges) | (finite & (ranges > range_max)))
+        stats.hits = int(hit.sum())
+        stats.no_return = int(no_return.sum())
+        stats.invalid = int(ranges.size - stats.hits - stats.no_return)
+
+        # Clearing: free space up to (not including) each return, or to range_max for no return.
+        free_len = np.where(hit, ranges - res, np.where(no_return & cfg.clear_on_no_return, range_max, 0.0))
+        free_len = np.minimum(free_len, range_max)
+        steps = np.arange(0.0, range_max, 0.5 * res)
+        along = steps[None, :] <= free_len[:, None]
+        px = sx + np.cos(angles)[:, None] * steps[None, :]
+        py = sy + np.sin(angles)[:, None] * steps[None, :]
+        self._add(px[along], py[along], cfg.miss_log_odds)
+        if stats.hits:
+            self._add(sx + np.cos(angles[hit]) * ranges[hit], sy + np.sin(angles[hit]) * ranges[hit],
+                      cfg.hit_log_odds)  # applied after the misses, so a return wins
+        np.clip(self.log_odds, cfg.min_log_odds, cfg.max_log_odds, out=self.log_odds)
+        self._cached = None
+        return stats
+
+    def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
+        """Add ``amount`` once to every window cell touched by the points."""
+        res, n = self.config.resolution, self.config.cells
+        col = np.floor(x / res).astype(np.int64) - self.origin_cell[0]
+        row = np.floor(y / res).astype(np.int64) - self.origin_cell[1]
+        inside = (col >= 0) & (col < n) & (row >= 0) & (row < n)
+        flat = np.unique(row[inside] * n + col[inside])
+        self.log_odds.ravel()[flat] += amount
+
+    def clear(self) -> None:
+        self.log_odds[:] = 0.0
+        self._cached = None
+
+    # -- queries --------------------------------------------------------------------------------
+    @property
+    def occupied(self) -> np.ndarray:
+        return self.log_odds > self.config.occupied_log_odds
+
+    def costmap(self) -> Costmap:
+        """The current window as a Costmap (outside the window: unknown, treated as free)."""
+        if self.origin_cell is None:
+            raise RuntimeError("the local map has no scan yet")
+        if self._cached is None:
+            self._cached = Costmap(self.occupied, self.config.resolution, self.origin, self.footprint,
+                                   self.config.inflation, outside_cost=0.0)
+        return self._cached
