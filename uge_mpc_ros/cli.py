@@ -12,6 +12,7 @@ import sys
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "the main job: closed-loop run of fake LiDAR + controller nodes over DDS"),
     "trajopt": ("trajopt", "trajectory optimisation of one goal in a world, printed and drawn"),
+    "bench": ("bench", "paper benchmarks: 'bench to' (Table I) and 'bench mpc' (Table II)"),
 }
 
 

@@ -14,6 +14,7 @@ from typing import Sequence
 import numpy as np
 from scipy import ndimage
 
+from . import kernels
 from .dynamics import VehicleConfig
 
 
@@ -91,6 +92,7 @@ class Costmap:
         self.height, self.width = occupied.shape
         self.distance = self._distance_field(occupied)
         self._padded = self._padded_circle_cost()
+        self._offsets = np.asarray(footprint.offsets, dtype=float)
 
     def _distance_field(self, occupied: np.ndarray) -> np.ndarray:
         """Metres from each cell centre to the nearest occupied cell's edge (0 inside obstacles)."""
@@ -145,6 +147,16 @@ class Costmap:
 
     def footprint_cost(self, states: np.ndarray) -> np.ndarray:
         """C_obs in [0, 1] of the footprint at states (..., 3); 1.0 means collision."""
+        if kernels.HAVE_NUMBA:
+            flat = np.ascontiguousarray(states, dtype=float).reshape(-1, 3)
+            out = np.empty(flat.shape[0])
+            kernels.footprint_cost_flat(flat, self._padded, self.origin[0], self.origin[1],
+                                        self.resolution, self._offsets, out)
+            return out.reshape(states.shape[:-1])
+        return self.footprint_cost_numpy(states)
+
+    def footprint_cost_numpy(self, states: np.ndarray) -> np.ndarray:
+        """The vectorised numpy reference of footprint_cost."""
         cx, cy = self.footprint.centres(states)
         row, col = self.cell_of(cx, cy)
         return self._padded[row, col].max(axis=-1)

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import kernels
+
 
 @dataclass(frozen=True)
 class VehicleConfig:
@@ -90,7 +92,15 @@ class BicycleModel:
         )
 
     def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
-        """Roll out (already clipped) controls (B, T, 2) from one state (3,): states (B, T+1, 3).
+        """Roll out (already clipped) controls (B, T, 2) from one state (3,): states (B, T+1, 3)."""
+        if kernels.HAVE_NUMBA:
+            controls = np.ascontiguousarray(controls, dtype=float)
+            out = np.empty((controls.shape[0], controls.shape[1] + 1, 3))
+            return kernels.rollout_flat(np.asarray(state, float), controls, self.dt, self.vehicle.wheelbase, out)
+        return self.rollout_numpy(state, controls)
+
+    def rollout_numpy(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
+        """The numpy reference of ``rollout``.
 
         theta_{t+1} = theta_t + v_t tan(delta_t)/L dt and x_{t+1} = x_t + v_t cos(theta_t) dt,
         so theta is a cumulative sum of yaw increments and x, y are cumulative sums over the

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import kernels
+
 XX, YY, TT, XY, XT, YT = range(6)
 
 
@@ -42,6 +44,21 @@ def propagate_covariances(a: np.ndarray, b: np.ndarray, q: np.ndarray) -> np.nda
     cov[..., XT] = qth * (t * ca - s_a)
     cov[..., YT] = qth * (t * cb - s_b)
     return cov
+
+
+def trajectory_covariances(states: np.ndarray, controls: np.ndarray, dt: float, q: np.ndarray) -> np.ndarray:
+    """Covariances (B, T+1, 6) along rollouts states (B, T+1, 3) of controls (B, T, 2).
+
+    The compiled plain recursion when numba is there, else the closed form above (equal up to
+    rounding; test_gaussian checks both against finite-difference Jacobians).
+    """
+    if kernels.HAVE_NUMBA:
+        out = np.empty(states.shape[:-1] + (6,))
+        return kernels.covariance_recursion(states, np.ascontiguousarray(controls), dt,
+                                            float(q[0]), float(q[1]), float(q[2]), out)
+    vdt = controls[..., 0] * dt
+    heading = states[:, :-1, 2]
+    return propagate_covariances(-vdt * np.sin(heading), vdt * np.cos(heading), q)
 
 
 def propagate_covariances_recursive(jacobians: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -109,6 +126,21 @@ def log_bhattacharyya(
     ) / det
     per_step = 0.25 * (logdet_a + logdet_b) - 0.5 * np.log(det) - 0.125 * quad
     return per_step.sum(axis=-1)
+
+
+def pairwise_log_bhattacharyya(c_means: np.ndarray, c_covs: np.ndarray, means: np.ndarray,
+                               covs: np.ndarray) -> np.ndarray:
+    """log BC of every candidate (G, M, T+1, .) against every particle (N, T+1, .): (G, M, N).
+
+    The compiled kernel when numba is there, else the broadcast numpy formula.
+    """
+    c_logdet, logdet = log_det(c_covs), log_det(covs)
+    if kernels.HAVE_NUMBA:
+        out = np.empty(c_means.shape[:2] + (means.shape[0],))
+        return kernels.pairwise_log_bc(np.ascontiguousarray(c_means), np.ascontiguousarray(c_covs),
+                                       c_logdet, means, covs, logdet, out)
+    return log_bhattacharyya(c_means[:, :, None], c_covs[:, :, None], means[None, None], covs[None, None],
+                             logdet_a=c_logdet[:, :, None], logdet_b=logdet[None, None])
 
 
 def hellinger_sq(log_bc: np.ndarray) -> np.ndarray:

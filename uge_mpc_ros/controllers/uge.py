@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..costmap import Costmap
-from ..gaussian import hellinger_sq, log_bhattacharyya, log_det, propagate_covariances
+from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya, trajectory_covariances
 from .base import Controller, SamplerConfig, mppi_update
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between two
@@ -59,11 +59,13 @@ class UgeMpc(Controller):
     name = "uge"
     config_type = UgeConfig
 
+    def _reset_method(self) -> None:
+        self._q = np.asarray(self.config.process_noise, dtype=float)
+
     def distributions(self, state: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Means (B, T+1, 3) and covariances (B, T+1, 6) of controls (B, T, 2)."""
         states = self.rollout(state, controls)
-        a, b = self.model.jacobian_terms(states, controls)
-        return states, propagate_covariances(a, b, np.asarray(self.config.process_noise))
+        return states, trajectory_covariances(states, controls, self.model.dt, self._q)
 
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
@@ -79,12 +81,9 @@ class UgeMpc(Controller):
         for _ in range(cfg.iterations):
             cands = self.model.clip(particles[1:, None] + self.noise((n - 1, m)))
             c_means, c_covs = self.distributions(state, cands.reshape(-1, cfg.horizon, 2))
-            c_means = c_means.reshape(n - 1, m, 1, -1, 3)
-            c_covs = c_covs.reshape(n - 1, m, 1, -1, 6)
-            log_bc = log_bhattacharyya(
-                c_means, c_covs, means[None, None], covs[None, None],
-                logdet_a=log_det(c_covs), logdet_b=log_det(covs)[None, None],
-            )  # (N-1, M, N)
+            c_means = c_means.reshape(n - 1, m, -1, 3)
+            c_covs = c_covs.reshape(n - 1, m, -1, 6)
+            log_bc = pairwise_log_bhattacharyya(c_means, c_covs, means, covs)  # (N-1, M, N)
             mask = others[:, None, :]
             score = np.where(mask, hellinger_sq(log_bc), 0.0).sum(axis=-1)
             # When H^2 saturates at 1 every candidate ties: break ties by the Bhattacharyya distance.
@@ -92,8 +91,8 @@ class UgeMpc(Controller):
             best = np.lexsort((tie_break, score), axis=-1)[:, -1]
             rows = np.arange(n - 1)
             particles[1:] = cands[rows, best]
-            means = np.concatenate([means[:1], c_means[rows, best, 0]])
-            covs = np.concatenate([covs[:1], c_covs[rows, best, 0]])
+            means = np.concatenate([means[:1], c_means[rows, best]])
+            covs = np.concatenate([covs[:1], c_covs[rows, best]])
         return particles, means, covs
 
     def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:

@@ -1,0 +1,141 @@
+"""Run benchmark trials in parallel processes, with progress, saving and resuming results.json.
+
+Every finished trial is written to ``results.json`` at once (atomically), so a run that is
+interrupted keeps what it did and ``--resume`` continues from there. A trial is identified by
+its ``key`` fields (e.g. method, world, goal, seed); the run's ``meta`` (budget, limits,
+settings) must match the file's when resuming, so one table never mixes two configurations.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import sys
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Callable, Iterable, Sequence
+
+RESULTS_FILE = "results.json"
+
+
+def trial_key(record: dict, key_fields: Sequence[str]) -> str:
+    return json.dumps([record[k] for k in key_fields])
+
+
+def load_results(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path}: cannot read results to resume from ({exc})") from exc
+    if not isinstance(data, dict) or not isinstance(data.get("trials"), list):
+        raise ValueError(f"{path}: not a results file (no 'trials' list)")
+    return data
+
+
+def save_results(path: Path, data: dict) -> None:
+    """Write atomically: a kill mid-write leaves the previous file intact."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=1), encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def _progress(total: int, desc: str):
+    try:
+        from tqdm import tqdm
+
+        return tqdm(total=total, desc=desc, unit="trial", file=sys.stderr, dynamic_ncols=True,
+                    mininterval=0.5 if sys.stderr.isatty() else 30.0)
+    except ImportError:  # tqdm is optional: a line per trial instead
+        class _Lines:
+            n = 0
+
+            def update(self, k: int = 1) -> None:
+                self.n += k
+                print(f"{desc}: {self.n}/{total}", file=sys.stderr, flush=True)
+
+            def set_postfix_str(self, s: str) -> None:
+                pass
+
+            def close(self) -> None:
+                pass
+
+        return _Lines()
+
+
+def _init_worker() -> None:
+    # One process per trial already uses the cores; nested BLAS threads would only contend.
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = "1"
+
+
+def run_trials(
+    specs: Iterable[dict],
+    run_one: Callable[[dict], dict],
+    out_dir: Path,
+    key_fields: Sequence[str],
+    meta: dict,
+    jobs: int = 1,
+    resume: bool = False,
+    desc: str = "trials",
+    compare_meta: Sequence[str] = (),
+) -> dict:
+    """Run ``run_one(spec)`` for every spec not already done; return the results data.
+
+    ``run_one`` must be a module-level function (it is pickled to worker processes) returning
+    a JSON-serialisable record that contains the ``key_fields``.
+    """
+    if jobs < 1:
+        raise ValueError(f"--jobs must be >= 1, got {jobs}")
+    out_dir = Path(out_dir)
+    path = out_dir / RESULTS_FILE
+    data = {"meta": meta, "trials": []}
+    if resume and path.exists():
+        old = load_results(path)
+        for name in compare_meta:
+            if old.get("meta", {}).get(name) != meta.get(name):
+                raise ValueError(
+                    f"{path}: cannot resume: {name} was {old.get('meta', {}).get(name)!r}, "
+                    f"this run has {meta.get(name)!r} (use another --out)")
+        data = {"meta": {**old.get("meta", {}), **meta}, "trials": old["trials"]}
+    elif path.exists() and not resume:
+        print(f"{path} exists: overwriting (pass --resume to continue it)", file=sys.stderr)
+    done = {trial_key(t, key_fields) for t in data["trials"]}
+    todo = [s for s in specs if trial_key(s, key_fields) not in done]
+    skipped = len(done)
+    data["meta"]["started"] = data["meta"].get("started") or time.strftime("%Y-%m-%d %H:%M:%S")
+    save_results(path, data)
+    if skipped and resume:
+        print(f"resume: {skipped} trials already in {path}, {len(todo)} to run", file=sys.stderr)
+
+    bar = _progress(len(todo), desc)
+    succeeded = 0
+
+    def record(result: dict) -> None:
+        nonlocal succeeded
+        data["trials"].append(result)
+        succeeded += bool(result.get("success"))
+        save_results(path, data)
+        bar.update(1)
+        bar.set_postfix_str(f"{result.get('method')} {result.get('world')} ok={succeeded}")
+
+    try:
+        if jobs == 1 or len(todo) <= 1:
+            for spec in todo:
+                record(run_one(spec))
+        else:
+            context = multiprocessing.get_context("fork" if sys.platform == "linux" else "spawn")
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=context, initializer=_init_worker) as pool:
+                pending = {pool.submit(run_one, spec) for spec in todo}
+                while pending:
+                    finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for future in finished:
+                        record(future.result())
+    finally:
+        bar.close()
+        data["trials"].sort(key=lambda t: trial_key(t, key_fields))  # stable order whatever --jobs
+        data["meta"]["finished"] = time.strftime("%Y-%m-%d %H:%M:%S")
+        save_results(path, data)
+    return data

@@ -1,0 +1,39 @@
+"""Per-method controller settings for a given sample budget: the one place the benchmarks
+take them from, recorded with every result so a table says what produced it.
+
+The same rule for every method: the paper's structure (16 MoG components, 16 SV-MPC particles,
+MPPI / log-MPPI spend everything on samples), the per-group sample counts filled automatically
+from the budget. UGE keeps the vehicle default's proportions at small budgets (6 particles,
+8 separation iterations, a quarter of the budget as MPPI samples) and 16 particles at >= 2048,
+the budget of the paper's simulation benchmarks. See docs/results.md for the measurements.
+"""
+
+from __future__ import annotations
+
+from ..controllers import METHODS, make_config
+
+
+def method_settings(method: str, budget: int, seed: int = 0) -> dict:
+    """Keyword settings for ``make_controller(method, ...)`` at ``budget`` rollouts per step."""
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
+    settings: dict = {"sample_budget": int(budget), "seed": int(seed)}
+    if method == "uge":
+        if budget >= 2048:
+            settings.update(num_particles=16, iterations=8, mppi_samples=budget // 4)
+        else:
+            settings.update(num_particles=6, iterations=8, mppi_samples=max(1, round(budget * 126 / 512)))
+    elif method == "mog_mppi":
+        settings.update(num_components=16)
+    elif method == "svmpc":
+        settings.update(num_particles=16)
+    make_config(method, **settings)  # validate now: a bad budget fails before any trial runs
+    return settings
+
+
+def describe(method: str, budget: int) -> dict:
+    """Settings plus the rollout arithmetic, for results.json."""
+    settings = method_settings(method, budget)
+    used, arithmetic = make_config(method, **settings).rollouts_per_step()
+    settings.pop("seed")
+    return {"settings": settings, "rollouts_per_step": used, "arithmetic": arithmetic}

@@ -1,0 +1,125 @@
+"""Markdown tables in the paper's layout, our figures beside the paper's.
+
+Table I: rows = methods, columns = goal x world, cells "SR / time (s)" with the paper's cell
+beneath in brackets. Table II: rows = methods, per-world and overall success rate and mean
+arrival time (successes only). The paper has no log-MPPI row in either table.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+METHOD_NAMES = {"mppi": "MPPI", "log_mppi": "log-MPPI", "mog_mppi": "MoG-MPPI", "svmpc": "SV-MPC",
+                "uge": "UGE-MPC"}
+
+# Paper Table I: method -> goal -> (open, cluttered), each (success rate, wall time s or None).
+_TO_GOALS = ((6, 0), (6, -4), (-6, -4), (-6, 0), (-6, 4), (6, 4))
+_TO_ROWS = {
+    "mppi": [(1.0, .2), (1.0, .2), (1.0, .3), (1.0, .4), (1.0, 1.1), (.8, 2.9),
+             (0.0, None), (0.0, None), (1.0, 1.3), (.3, 5.7), (1.0, .3), (1.0, .4)],
+    "mog_mppi": [(1.0, .3), (1.0, .6), (1.0, .7), (1.0, 1.2), (1.0, 1.7), (1.0, 5.2),
+                 (1.0, 5.3), (.6, 8.2), (1.0, 1.7), (.9, 6.1), (1.0, .6), (1.0, 1.3)],
+    "svmpc": [(1.0, .4), (1.0, .4), (1.0, .6), (1.0, 1.3), (1.0, 1.7), (1.0, 5.3),
+              (1.0, 4.3), (.6, 8.6), (1.0, 1.8), (.9, 5.6), (1.0, .7), (1.0, 1.4)],
+    "uge": [(1.0, .1), (1.0, .1), (1.0, .1), (1.0, .1), (1.0, .8), (1.0, 2.1),
+            (1.0, .8), (1.0, 2.7), (1.0, 1.1), (.9, 2.7), (1.0, .1), (1.0, .2)],
+}
+PAPER_TO = {
+    m: {g: {"to_open": cells[2 * i], "to_cluttered": cells[2 * i + 1]} for i, g in enumerate(_TO_GOALS)}
+    for m, cells in _TO_ROWS.items()
+}
+# Paper Table II: success rate over the five worlds, mean arrival time (s).
+PAPER_MPC = {"mppi": (.54, 17.3), "mog_mppi": (.60, 24.5), "svmpc": (.64, 25.6), "uge": (.88, 21.0)}
+
+
+def _cell(sr: float | None, time: float | None, digits: int = 1) -> str:
+    if sr is None:
+        return "n/a"
+    return f"{sr:.2f} / {'--' if time is None else f'{time:.{digits}f}'}"
+
+
+def _goal_key(goal: Sequence[float]) -> tuple[int, int] | tuple[float, float]:
+    g = tuple(float(v) for v in goal)
+    return tuple(int(v) for v in g) if all(v.is_integer() for v in g) else g
+
+
+def to_table(summary: dict, methods: Sequence[str]) -> str:
+    """Table I markdown from ``to.summarise`` output."""
+    worlds = sorted({w for w, _, _ in summary}, key=lambda w: (w != "to_open", w))
+    goals = []
+    for w, g, _ in summary:
+        if g not in goals:
+            goals.append(g)
+    cols = [(g, w) for g in goals for w in worlds]
+    head = "| Method | " + " | ".join(f"({_goal_key(g)[0]:g}, {_goal_key(g)[1]:g}) {w.replace('to_', '')}"
+                                      for g, w in cols) + " |"
+    lines = [head, "|" + "---|" * (len(cols) + 1)]
+    for m in methods:
+        ours = []
+        paper = []
+        for g, w in cols:
+            s = summary.get((w, g, m))
+            ours.append(_cell(s["sr"], s["time"], 2) if s else "n/a")
+            p = PAPER_TO.get(m, {}).get(_goal_key(g), {}).get(w)
+            paper.append(f"({_cell(*p)})" if p else "(--)")
+        lines.append(f"| **{METHOD_NAMES.get(m, m)}** | " + " | ".join(ours) + " |")
+        lines.append("| paper | " + " | ".join(paper) + " |")
+    return "\n".join(lines)
+
+
+def to_iterations_table(summary: dict, methods: Sequence[str]) -> str:
+    """Mean iterations to the first success (successes only), same columns as Table I."""
+    worlds = sorted({w for w, _, _ in summary}, key=lambda w: (w != "to_open", w))
+    goals = []
+    for w, g, _ in summary:
+        if g not in goals:
+            goals.append(g)
+    cols = [(g, w) for g in goals for w in worlds]
+    head = "| Method | " + " | ".join(f"({_goal_key(g)[0]:g}, {_goal_key(g)[1]:g}) {w.replace('to_', '')}"
+                                      for g, w in cols) + " |"
+    lines = [head, "|" + "---|" * (len(cols) + 1)]
+    for m in methods:
+        cells = []
+        for g, w in cols:
+            s = summary.get((w, g, m))
+            cells.append("--" if not s or s["iters"] is None else f"{s['iters']:.1f}")
+        lines.append(f"| {METHOD_NAMES.get(m, m)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def mpc_summary(trials: list[dict]) -> dict:
+    """(world or 'all', method) -> {n, sr, time}: arrival time over successes only."""
+    out: dict = {}
+    groups: dict = {}
+    for t in trials:
+        groups.setdefault((t["world"], t["method"]), []).append(t)
+        groups.setdefault(("all", t["method"]), []).append(t)
+    for key, rows in groups.items():
+        ok = [r for r in rows if r["success"]]
+        reasons: dict = {}
+        for r in rows:
+            reasons[r["reason"]] = reasons.get(r["reason"], 0) + 1
+        out[key] = {"n": len(rows), "sr": len(ok) / len(rows),
+                    "time": float(np.mean([r["sim_time_s"] for r in ok])) if ok else None,
+                    "reasons": reasons}
+    return out
+
+
+def mpc_table(summary: dict, methods: Sequence[str]) -> str:
+    """Table II markdown: overall SR / time beside the paper's, then per world."""
+    worlds = sorted({w for w, _ in summary if w != "all"})
+    head = "| Method | all worlds: SR / time (s) | paper | " + " | ".join(worlds) + " | failures |"
+    lines = [head, "|" + "---|" * (len(worlds) + 4)]
+    for m in methods:
+        s = summary.get(("all", m))
+        if s is None:
+            continue
+        p = PAPER_MPC.get(m)
+        per_world = [_cell(summary[(w, m)]["sr"], summary[(w, m)]["time"]) if (w, m) in summary else "n/a"
+                     for w in worlds]
+        fails = ", ".join(f"{k} {v}" for k, v in sorted(s["reasons"].items()) if k != "goal") or "none"
+        lines.append(f"| **{METHOD_NAMES.get(m, m)}** | {_cell(s['sr'], s['time'])} (n={s['n']}) | "
+                     f"{_cell(*p) if p else '--'} | " + " | ".join(per_world) + f" | {fails} |")
+    return "\n".join(lines)

@@ -1,0 +1,159 @@
+"""Paper Table I: trajectory optimisation from the straight warm start to each goal of a world.
+
+Per trial: the true world as a lethal-outside costmap, ``CostConfig(lambda_obs=50)``, the
+straight 0.5 m/s nominal, up to ``max_iters`` iterations at the full budget without moving
+the robot (``trajopt.optimise_to_goal``). Success: the noise-free nominal reaches the goal
+region without collision. The same trial seed is used for every method and goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+import numpy as np
+
+from ..controllers import METHODS, make_controller
+from ..cost import CostConfig
+from ..costmap import Costmap
+from ..dynamics import VehicleConfig
+from ..trajopt import optimise_to_goal
+from ..world import World, resolve_world_path
+from .settings import describe, method_settings
+
+TO_LAMBDA_OBS = 50.0  # the paper's trajectory-optimisation weight (MPC uses 1e3)
+KEY_FIELDS = ("method", "world", "goal", "seed")
+DEFAULT_WORLDS = ("to_open", "to_cluttered")
+
+
+@dataclass(frozen=True)
+class ToBenchConfig:
+    worlds: tuple[str, ...] = DEFAULT_WORLDS  # names or paths
+    methods: tuple[str, ...] = METHODS
+    trials: int = 10
+    budget: int = 2048
+    max_iters: int = 100
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.trials < 1 or self.max_iters < 1:
+            raise ValueError(f"trials ({self.trials}) and max-iters ({self.max_iters}) must be >= 1")
+        for m in self.methods:
+            method_settings(m, self.budget)  # unknown method or impossible budget: fail now
+
+    def meta(self) -> dict:
+        return {
+            "benchmark": "to", "budget": self.budget, "max_iters": self.max_iters,
+            "trials": self.trials, "seed": self.seed, "lambda_obs": TO_LAMBDA_OBS,
+            "vehicle": VehicleConfig().__dict__,
+            "methods": {m: describe(m, self.budget) for m in self.methods},
+        }
+
+
+def trial_seed(base: int, trial: int) -> int:
+    return base + trial
+
+
+def specs(config: ToBenchConfig) -> list[dict]:
+    out = []
+    for world_arg in config.worlds:
+        path = resolve_world_path(world_arg)
+        world = World.load(path)
+        for goal_index, goal in enumerate(world.goals):
+            for method in config.methods:
+                for trial in range(config.trials):
+                    out.append({
+                        "method": method, "world": world.name, "world_file": str(path.resolve()),
+                        "goal": [float(goal[0]), float(goal[1])], "goal_index": goal_index,
+                        "trial": trial, "seed": trial_seed(config.seed, trial),
+                        "budget": config.budget, "max_iters": config.max_iters,
+                    })
+    return out
+
+
+@lru_cache(maxsize=8)
+def _world_and_map(world_file: str) -> tuple[World, Costmap]:
+    world = World.load(world_file)
+    return world, Costmap.from_world(world, VehicleConfig())
+
+
+def run_trial(spec: dict) -> dict:
+    """One trial (module-level so worker processes can run it)."""
+    world, costmap = _world_and_map(spec["world_file"])
+    vehicle = VehicleConfig()
+    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"])
+    controller = make_controller(spec["method"], vehicle, CostConfig(lambda_obs=TO_LAMBDA_OBS), **settings)
+    result = optimise_to_goal(controller, costmap, world.start, np.asarray(spec["goal"]), spec["max_iters"])
+    plan = result.plan
+    return {
+        **{k: spec[k] for k in ("method", "world", "world_file", "goal", "goal_index", "trial", "seed",
+                                "budget")},
+        "success": bool(result.success),
+        "iterations": int(result.iterations),
+        "wall_s": round(float(result.wall_s), 4),
+        "reason": "goal" if result.success else ("collision" if plan.collided else "max_iters"),
+        "rollouts_max": int(result.rollouts_max),
+        "final_cost": round(float(plan.cost), 2),
+        "path": np.round(plan.states[:, :2], 3).tolist(),  # the solution (or last nominal)
+    }
+
+
+def summarise(trials: list[dict]) -> dict:
+    """(world, goal, method) -> {n, sr, time, iters}: times and iterations over successes only."""
+    groups: dict = {}
+    for t in trials:
+        groups.setdefault((t["world"], tuple(t["goal"]), t["method"]), []).append(t)
+    out = {}
+    for key, rows in sorted(groups.items(), key=lambda kv: kv[1][0]["goal_index"]):
+        ok = [r for r in rows if r["success"]]
+        out[key] = {
+            "goal_index": rows[0]["goal_index"], "n": len(rows), "sr": len(ok) / len(rows),
+            "time": float(np.mean([r["wall_s"] for r in ok])) if ok else None,
+            "iters": float(np.mean([r["iterations"] for r in ok])) if ok else None,
+        }
+    return out
+
+
+
+def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figures: bool = True) -> list[Path]:
+    """table.md (and PNGs) from results data."""
+    from .tables import to_iterations_table, to_table
+
+    trials = data["trials"]
+    summary = summarise(trials)
+    meta = data.get("meta", {})
+    text = [
+        "# Table I: trajectory optimisation (ours / paper in brackets)",
+        "",
+        f"Budget {meta.get('budget')} rollouts per iteration, at most {meta.get('max_iters')} iterations, "
+        f"{len(trials)} trials. Cells: success rate / mean wall time (s) to the first success, successes only.",
+        "",
+        to_table(summary, methods),
+        "",
+        "Mean iterations to the first success (successes only):",
+        "",
+        to_iterations_table(summary, methods),
+        "",
+    ]
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [out_dir / "table.md"]
+    written[0].write_text("\n".join(text), encoding="utf-8")
+    if figures:
+        from .figures import to_bars, to_trajectories
+
+        written += to_trajectories(trials, methods, out_dir)
+        written.append(to_bars(summary, methods, out_dir))
+    return written
+
+
+def main(config: ToBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = False, figures: bool = True,
+         run_meta: dict | None = None) -> dict:
+    from .runner import run_trials
+
+    meta = {**config.meta(), **(run_meta or {})}
+    data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
+                      desc="bench to", compare_meta=("budget", "max_iters"))
+    for path in report(data, out_dir, config.methods, figures):
+        print(f"wrote {path}")
+    return data

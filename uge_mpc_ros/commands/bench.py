@@ -1,0 +1,91 @@
+"""``uge-mpc bench to|mpc``: the paper's Tables I and II, as results.json, table.md and PNGs."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import shlex
+import sys
+import time
+from pathlib import Path
+
+from ..controllers import METHODS
+
+HELP = "paper benchmarks: 'to' (Table I, trajectory optimisation), 'mpc' (Table II, closed loop)"
+
+
+def _methods(text: str) -> tuple[str, ...]:
+    names = tuple(m.strip() for m in text.split(",") if m.strip())
+    unknown = [m for m in names if m not in METHODS]
+    if unknown or not names:
+        raise argparse.ArgumentTypeError(f"unknown method(s) {', '.join(unknown) or '(none)'}; "
+                                         f"choose from {','.join(METHODS)}")
+    return names
+
+
+def _common(p: argparse.ArgumentParser, worlds: str) -> None:
+    p.add_argument("--worlds", nargs="+", default=None, metavar="WORLD",
+                   help=f"world files or shipped world names (default: {worlds})")
+    p.add_argument("--methods", type=_methods, default=METHODS,
+                   help=f"comma-separated subset of {','.join(METHODS)} (default all)")
+    p.add_argument("--budget", type=int, default=2048, help="rollouts per iteration, every method (default 2048)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: cores)")
+    p.add_argument("--seed", type=int, default=0, help="trial k uses seed + k, for every method (default 0)")
+    p.add_argument("--resume", action="store_true", help="skip trials already in OUT/results.json")
+    p.add_argument("--no-figures", action="store_true", help="write results.json and table.md only")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    sub = p.add_subparsers(dest="bench", metavar="BENCHMARK", required=True)
+    to = sub.add_parser("to", help="Table I: trajectory optimisation to six goals in two worlds")
+    _common(to, "to_open to_cluttered")
+    to.add_argument("--trials", type=int, default=10, help="seeded trials per goal and method (default 10)")
+    to.add_argument("--max-iters", type=int, default=100, help="iterations before a trial fails (default 100)")
+    to.add_argument("--out", type=Path, default=Path("results/table1"), help="output folder")
+    mpc = sub.add_parser("mpc", help="Table II: closed-loop MPC with LiDAR in unknown worlds")
+    _common(mpc, "mpc_1 ... mpc_5")
+    mpc.add_argument("--runs", type=int, default=10, help="seeded runs per world and method (default 10)")
+    mpc.add_argument("--time-limit", type=float, default=60.0, help="simulated seconds before failure (default 60)")
+    mpc.add_argument("--out", type=Path, default=Path("results/table2"), help="output folder")
+
+
+def machine() -> dict:
+    cpu = platform.processor() or ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "platform": platform.platform()}
+
+
+def _run_meta(args: argparse.Namespace) -> dict:
+    return {"command": "uge-mpc " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[0].endswith("uge-mpc")
+            else None, "jobs": args.jobs, "machine": machine(), "date": time.strftime("%Y-%m-%d")}
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.budget < 1 or args.jobs < 1:
+        raise ValueError(f"--budget ({args.budget}) and --jobs ({args.jobs}) must be >= 1")
+    run_meta = _run_meta(args)
+    if args.bench == "to":
+        from ..bench import to
+
+        config = to.ToBenchConfig(worlds=tuple(args.worlds or to.DEFAULT_WORLDS), methods=args.methods,
+                                  trials=args.trials, budget=args.budget, max_iters=args.max_iters,
+                                  seed=args.seed)
+        to.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
+                run_meta=run_meta)
+    else:
+        from ..bench import mpc
+
+        config = mpc.MpcBenchConfig(worlds=tuple(args.worlds or mpc.DEFAULT_WORLDS), methods=args.methods,
+                                    runs=args.runs, budget=args.budget, time_limit=args.time_limit,
+                                    seed=args.seed)
+        mpc.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
+                 run_meta=run_meta)
+    return 0
