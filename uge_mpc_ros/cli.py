@@ -6,12 +6,14 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 # name -> (module, one-line help)
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "the main job: closed-loop run of fake LiDAR + controller nodes over DDS"),
     "trajopt": ("trajopt", "trajectory optimisation of one goal in a world, printed and drawn"),
+    "latency": ("latency", "time one control step per method and budget (single-threaded)"),
     "bench": ("bench", "paper benchmarks: 'bench to' (Table I) and 'bench mpc' (Table II)"),
 }
 
@@ -29,6 +31,9 @@ def build_parser(load: str | None = None) -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     command = next((a for a in argv if not a.startswith("-")), None)
+    if command == "latency":  # single-threaded timing: set before numpy / BLAS load
+        for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+            os.environ[var] = "1"
     parser = build_parser(command if command in SUBCOMMANDS else None)
     args = parser.parse_args(argv)
     if args.command is None:

@@ -1,0 +1,30 @@
+"""The latency benchmark runs on a tiny setting and writes the documented JSON layout."""
+
+import json
+
+from uge_mpc_ros.cli import main
+
+
+def test_latency_command_writes_figures_per_method_and_budget(tmp_path, capsys):
+    out = tmp_path / "lat.json"
+    rc = main(["latency", "--methods", "mppi,uge", "--budgets", "64,128", "--horizon", "20",
+               "--repeat", "4", "--warmup", "1", "--json", str(out)])
+    assert rc == 0
+    report = json.loads(out.read_text())
+    for method in ("mppi", "uge"):
+        for budget in ("64", "128"):
+            entry = report["results"][method][budget]
+            assert set(entry) >= {"median_ms", "p90_ms", "p99_ms", "max_ms"}
+            assert 0 < entry["median_ms"] <= entry["p90_ms"] <= entry["p99_ms"] <= entry["max_ms"]
+    assert report["results"]["mppi"]["64"]["ratio_to_mppi"] == 1.0
+    assert report["config"]["horizon"] == 20
+    printed = capsys.readouterr().out
+    assert "uge" in printed and "x MPPI" in printed
+
+
+def test_latency_rejects_unknown_method(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit):
+        main(["latency", "--methods", "nope"])
+    assert "unknown method" in capsys.readouterr().err

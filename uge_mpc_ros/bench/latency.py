@@ -1,0 +1,123 @@
+"""Latency of one full control step per method and budget, in a realistic scene.
+
+The scene is the rolling LiDAR costmap of an MPC world at a few poses along the way to the
+goal; each controller is warm-started by a few MPC steps before timing, then every timed call
+is a full ``step`` (rollouts, costmap queries, covariance propagation, separation, update).
+"""
+
+from __future__ import annotations
+
+import gc
+import platform
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..controllers import METHODS, make_controller
+from ..cost import CostConfig
+from ..dynamics import VehicleConfig
+from ..lidar import LidarConfig, simulate_scan
+from ..local_map import RollingCostmap
+from ..world import World, resolve_world_path
+from .settings import method_settings
+
+# Poses along mpc_1 where the scene has obstacles in view (x, y, theta).
+SCENE_POSES = ((2.0, 2.0, np.pi / 2), (5.0, 6.0, np.pi / 4), (9.0, 9.5, np.pi / 4), (14.0, 13.0, np.pi / 3))
+
+
+@dataclass(frozen=True)
+class LatencyConfig:
+    methods: tuple[str, ...] = METHODS
+    budgets: tuple[int, ...] = (512, 1024, 2048, 4096)
+    horizon: int = 80
+    repeat: int = 50
+    warmup: int = 5
+    world: str = "mpc_1"
+    seed: int = 0
+
+
+def scene(world_name: str) -> tuple[World, list[tuple[np.ndarray, object]]]:
+    """(world, [(pose, costmap)]) with the rolling costmap built from simulated scans."""
+    world = World.load(resolve_world_path(world_name))
+    lidar = LidarConfig()
+    scenes = []
+    for pose in SCENE_POSES:
+        pose = np.asarray(pose, float)
+        local = RollingCostmap()
+        local.update(pose, simulate_scan(world, pose, lidar, None), lidar.angle_min, lidar.angle_increment,
+                     lidar.range_min, lidar.range_max, lidar.mount_x)
+        scenes.append((pose, local.costmap()))
+    return world, scenes
+
+
+def summarise(samples_s: list[float]) -> dict[str, float]:
+    ms = np.asarray(samples_s) * 1e3
+    return {"median_ms": float(np.median(ms)), "p90_ms": float(np.percentile(ms, 90)),
+            "p99_ms": float(np.percentile(ms, 99)), "max_ms": float(ms.max()), "n": int(ms.size)}
+
+
+def time_method(method: str, budget: int, cfg: LatencyConfig, world: World, scenes) -> dict[str, float]:
+    controller = make_controller(method, VehicleConfig(), CostConfig(),
+                                 **{**method_settings(method, budget, cfg.seed), "horizon": cfg.horizon})
+    goal = world.goals[0]
+    samples: list[float] = []
+    per_scene = max(1, cfg.repeat // len(scenes))
+    for pose, costmap in scenes:
+        controller.reset()
+        for _ in range(cfg.warmup):
+            controller.step(pose, costmap, goal)
+        gc.collect()
+        for _ in range(per_scene):
+            start = time.perf_counter()
+            plan = controller.step(pose, costmap, goal)
+            samples.append(time.perf_counter() - start)
+            assert plan.rollouts <= budget
+    return summarise(samples)
+
+
+def run_latency(cfg: LatencyConfig, progress=None) -> dict:
+    world, scenes = scene(cfg.world)
+    results: dict[str, dict[str, dict[str, float]]] = {}
+    for method in cfg.methods:
+        results[method] = {}
+        for budget in cfg.budgets:
+            results[method][str(budget)] = time_method(method, budget, cfg, world, scenes)
+            if progress:
+                progress(method, budget, results[method][str(budget)])
+    for method in cfg.methods:
+        for budget in cfg.budgets:
+            entry = results[method][str(budget)]
+            base = results.get("mppi", {}).get(str(budget))
+            entry["ratio_to_mppi"] = entry["median_ms"] / base["median_ms"] if base else float("nan")
+    from .. import kernels
+
+    return {
+        "config": {"methods": list(cfg.methods), "budgets": list(cfg.budgets), "horizon": cfg.horizon,
+                   "repeat": cfg.repeat, "warmup": cfg.warmup, "world": cfg.world, "seed": cfg.seed},
+        "machine": machine_description(),
+        "numba": kernels.HAVE_NUMBA,
+        "results": results,
+    }
+
+
+def machine_description() -> dict[str, str]:
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    import os
+
+    return {"cpu": model, "cores": str(os.cpu_count()), "python": platform.python_version(),
+            "numpy": np.__version__, "date": time.strftime("%Y-%m-%d")}
+
+
+def format_table(report: dict) -> str:
+    lines = [f"{'method':<10} {'budget':>6} {'median':>8} {'p90':>8} {'p99':>8} {'max':>8} {'x MPPI':>7}"]
+    for method, per_budget in report["results"].items():
+        for budget, r in per_budget.items():
+            lines.append(f"{method:<10} {budget:>6} {r['median_ms']:8.2f} {r['p90_ms']:8.2f} "
+                         f"{r['p99_ms']:8.2f} {r['max_ms']:8.2f} {r['ratio_to_mppi']:7.2f}")
+    return "\n".join(lines)

@@ -1,0 +1,148 @@
+"""Paper Table II: closed-loop MPC in unknown worlds (LiDAR + rolling costmap), see ``sim``.
+
+Per run: the controller with ``CostConfig()`` (lambda_obs = 1e3), the standing-still warm start,
+control at 10 Hz over the 0.05 s model step, until the goal, a collision or the time limit.
+Run k uses seed ``seed + k`` for the controller and the LiDAR, whatever the method.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from ..controllers import METHODS, make_controller
+from ..cost import CostConfig
+from ..dynamics import VehicleConfig
+from ..sim import SimConfig, simulate
+from ..world import World, resolve_world_path
+from .settings import describe, method_settings
+
+KEY_FIELDS = ("method", "world", "seed")
+DEFAULT_WORLDS = tuple(f"mpc_{k}" for k in range(1, 6))
+
+
+@dataclass(frozen=True)
+class MpcBenchConfig:
+    worlds: tuple[str, ...] = DEFAULT_WORLDS
+    methods: tuple[str, ...] = METHODS
+    runs: int = 10
+    budget: int = 2048
+    time_limit: float = 60.0
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.runs < 1:
+            raise ValueError(f"runs ({self.runs}) must be >= 1")
+        SimConfig(time_limit=self.time_limit)  # validates the time limit
+        for m in self.methods:
+            method_settings(m, self.budget)
+
+    def meta(self) -> dict:
+        sim = SimConfig(time_limit=self.time_limit)
+        return {
+            "benchmark": "mpc", "budget": self.budget, "time_limit": self.time_limit, "runs": self.runs,
+            "seed": self.seed, "lambda_obs": CostConfig().lambda_obs,
+            "control_period": sim.control_period, "model_dt": sim.model_dt,
+            "lidar": sim.lidar.__dict__, "local_map": {k: v for k, v in sim.local_map.__dict__.items()
+                                                       if k != "inflation"},
+            "inflation": sim.local_map.inflation.__dict__,
+            "vehicle": VehicleConfig().__dict__,
+            "methods": {m: describe(m, self.budget) for m in self.methods},
+        }
+
+
+def specs(config: MpcBenchConfig) -> list[dict]:
+    out = []
+    for world_arg in config.worlds:
+        path = resolve_world_path(world_arg)
+        world = World.load(path)
+        for method in config.methods:
+            for run in range(config.runs):
+                out.append({"method": method, "world": world.name, "world_file": str(path.resolve()),
+                            "run": run, "seed": config.seed + run, "budget": config.budget,
+                            "time_limit": config.time_limit})
+    return out
+
+
+@lru_cache(maxsize=8)
+def _world(world_file: str) -> World:
+    return World.load(world_file)
+
+
+def run_trial(spec: dict) -> dict:
+    world = _world(spec["world_file"])
+    vehicle = VehicleConfig()
+    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"])
+    controller = make_controller(spec["method"], vehicle, CostConfig(), **settings)
+    sim = SimConfig(time_limit=spec["time_limit"])
+    result = simulate(world, controller, vehicle, sim, seed=spec["seed"])
+    # The driven path at the control rate (every substep-th plant state) plus the final state.
+    xy = result.states[:: sim.substeps, :2]
+    if len(result.states) % sim.substeps != 1:
+        xy = np.vstack([xy, result.states[-1:, :2]])
+    compute = result.compute_s
+    return {
+        **{k: spec[k] for k in ("method", "world", "world_file", "run", "seed", "budget")},
+        "success": bool(result.success),
+        "reason": result.reason,
+        "sim_time_s": round(result.sim_time_s, 3),
+        "wall_s": round(result.wall_s, 3),
+        "control_steps": result.control_steps,
+        "compute_mean_s": round(float(compute.mean()), 4) if len(compute) else 0.0,
+        "compute_max_s": round(float(compute.max()), 4) if len(compute) else 0.0,
+        "goal_distance": round(result.goal_distance, 3),
+        "path": np.round(xy, 2).tolist(),
+    }
+
+
+def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figures: bool = True) -> list[Path]:
+    from .tables import mpc_summary, mpc_table
+
+    trials = data["trials"]
+    summary = mpc_summary(trials)
+    meta = data.get("meta", {})
+    compute = {}
+    for m in methods:
+        rows = [t for t in trials if t["method"] == m]
+        if rows:
+            compute[m] = (np.mean([t["compute_mean_s"] for t in rows]), max(t["compute_max_s"] for t in rows))
+    text = [
+        "# Table II: MPC in unknown worlds (ours, paper beside)",
+        "",
+        f"Budget {meta.get('budget')} rollouts per control step, time limit {meta.get('time_limit')} s, "
+        f"{len(trials)} runs. Cells: success rate / mean arrival time (s, simulated), successes only.",
+        "",
+        mpc_table(summary, methods),
+        "",
+        "Controller compute per control step (mean / max over runs, s; the plant does not wait):",
+        "",
+        "| Method | mean | max |",
+        "|---|---|---|",
+        *[f"| {m} | {a:.3f} | {b:.3f} |" for m, (a, b) in compute.items()],
+        "",
+    ]
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [out_dir / "table.md"]
+    written[0].write_text("\n".join(text), encoding="utf-8")
+    if figures:
+        from .figures import mpc_bars, mpc_trajectories
+
+        written += mpc_trajectories(trials, methods, out_dir)
+        written.append(mpc_bars(summary, methods, out_dir))
+    return written
+
+
+def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = False, figures: bool = True,
+         run_meta: dict | None = None) -> dict:
+    from .runner import run_trials
+
+    meta = {**config.meta(), **(run_meta or {})}
+    data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
+                      desc="bench mpc", compare_meta=("budget", "time_limit"))
+    for path in report(data, out_dir, config.methods, figures):
+        print(f"wrote {path}")
+    return data
