@@ -21,9 +21,11 @@ from uge_mpc_ros.gaussian import (
     hellinger_sq,
     log_bhattacharyya,
     log_bhattacharyya_dense,
+    pairwise_log_bhattacharyya,
     propagate_covariances,
     propagate_covariances_recursive,
     to_matrix,
+    trajectory_covariances,
 )
 
 # Order of the six stored covariance entries (gaussian.py's documented layout).
@@ -109,6 +111,28 @@ def test_broadcasting_and_precomputed_logdets_match_pairwise_calls() -> None:
             single = log_bhattacharyya(mu_a[i], cov_a[i], mu_b[k], cov_b[k])
             assert table[i, k] == pytest.approx(single, rel=1e-12)
             assert table_ld[i, k] == pytest.approx(single, rel=1e-9)
+
+
+def test_pairwise_table_used_by_uge_matches_independent_dense_values() -> None:
+    """pairwise_log_bhattacharyya (compiled when numba is there) on (G, M) x N trajectories,
+    headings up to a few turns apart, against the precision form on the block-diagonal Gaussians."""
+    rng = np.random.default_rng(13)
+    model = BicycleModel(VehicleConfig(), 0.05)
+    controls = random_controls(rng, model, 7, 20)
+    states = model.rollout(np.array([0.0, 0.0, 0.5]), controls)
+    covs = trajectory_covariances(states, controls, model.dt, np.array([0.05, 0.05, 0.002]))
+    c_means, c_covs = states[:4].reshape(2, 2, 21, 3), covs[:4].reshape(2, 2, 21, 6)
+    means, p_covs = states[4:], covs[4:]
+    table = pairwise_log_bhattacharyya(c_means, c_covs, means, p_covs)
+    assert table.shape == (2, 2, 3)
+    for g in range(2):
+        for m in range(2):
+            for n in range(3):
+                d = c_means[g, m] - means[n]
+                d[:, 2] = np.angle(np.exp(1j * d[:, 2]))  # the heading difference, wrapped
+                expected = log_bc_precision_form(d.ravel(), block_diag(*to_matrix(c_covs[g, m])),
+                                                 np.zeros(d.size), block_diag(*to_matrix(p_covs[n])))
+                assert table[g, m, n] == pytest.approx(expected, rel=1e-9)
 
 
 def test_heading_difference_is_wrapped() -> None:

@@ -82,4 +82,6 @@ def trajectory_cost(
         total = total + config.lambda_u * np.where(t[1:-1] < end[:, None], rate_cost, 0.0).sum(axis=1)
 
     min_dist = np.where(counted, dist, np.inf).min(axis=1)
-    return CostResult(total, first_hit < never, reached, end, min_dist)
+    # Only counted states can collide: a wall met after the goal is not the trajectory's (and
+    # trajopt's success test, reached and not collided, must not fail on it).
+    return CostResult(total, first_hit <= end, reached, end, min_dist)

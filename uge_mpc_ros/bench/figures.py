@@ -123,9 +123,9 @@ def to_bars(summary: dict, methods: Sequence[str], out_dir: Path) -> Path:
         tm = {(lab, m): summary[(w, g, m)]["time"] for lab, g in zip(labels, goals) for m in ms if (w, g, m) in summary}
         _bars(axes[row, 0], labels, ms, sr, f"{w}: success rate")
         axes[row, 0].set_ylim(0, 1.05)
-        _bars(axes[row, 1], labels, ms, tm, f"{w}: mean time (s)")
-    axes[0, 0].legend(fontsize=8, ncol=len(ms), loc="lower left")
-    fig.suptitle("Trajectory optimisation: success rate and wall time to the first success (successes only)")
+        _bars(axes[row, 1], labels, ms, tm, f"{w}: mean CPU time (s)")
+    axes[0, 0].legend(fontsize=8, ncol=len(ms), loc="lower left", bbox_to_anchor=(0.0, 1.0), frameon=False)
+    fig.suptitle("Trajectory optimisation: success rate and time to the first success (successes only)", y=1.02)
     return save(fig, Path(out_dir) / "to_bars.png")
 
 
@@ -140,6 +140,40 @@ def mpc_bars(summary: dict, methods: Sequence[str], out_dir: Path) -> Path:
     _bars(axes[0], worlds, ms, sr, "success rate")
     axes[0].set_ylim(0, 1.05)
     _bars(axes[1], worlds, ms, tm, "mean arrival time (s)")
-    axes[0].legend(fontsize=8, ncol=len(ms), loc="lower left")
-    fig.suptitle("MPC in unknown worlds: success rate and arrival time (successes only)")
+    axes[0].legend(fontsize=8, ncol=len(ms), loc="lower left", bbox_to_anchor=(0.0, 1.0), frameon=False)
+    fig.suptitle("MPC in unknown worlds: success rate and arrival time (successes only)", y=1.04)
     return save(fig, Path(out_dir) / "mpc_bars.png")
+
+
+def failure_pictures(trials: list[dict], methods: Sequence[str], out_dir: Path, kind: str) -> list[Path]:
+    """One picture per failure mode (method x reason): every failed path of that mode, drawn over
+    the world of its first occurrence; ``kind`` is 'to' or 'mpc' (file name prefix)."""
+    import matplotlib.pyplot as plt
+
+    modes: dict = {}
+    for t in trials:
+        if not t["success"]:
+            modes.setdefault((t["method"], t["reason"]), []).append(t)
+    paths = []
+    for m in methods:
+        for (method, reason), rows in sorted(modes.items()):
+            if method != m:
+                continue
+            name = rows[0]["world"]
+            world = load_world(trials, name)
+            if world is None:
+                continue
+            same = [t for t in rows if t["world"] == name]
+            fig, ax = plt.subplots(figsize=(5, 4.2))
+            draw_world(ax, world, goals=kind == "mpc")
+            for t in same:
+                xy = np.asarray(t["path"]).reshape(-1, 2)
+                ax.plot(xy[:, 0], xy[:, 1], color=METHOD_COLOURS.get(m, "k"), linewidth=0.9, alpha=0.7)
+                ax.plot(*xy[-1], marker="x" if reason == "collision" else "o", color="red", markersize=6)
+                if kind == "to":
+                    ax.add_patch(plt.Circle(t["goal"], 0.25, color="tab:red", alpha=0.5))
+            where = ", ".join(sorted({f"({t['goal'][0]:g},{t['goal'][1]:g})" for t in same})) if kind == "to" else ""
+            ax.set_title(f"{METHOD_NAMES.get(m, m)}: {reason} in {name} {where}\n"
+                         f"{len(same)} of the {len(rows)} '{reason}' failures shown", fontsize=9)
+            paths.append(save(fig, Path(out_dir) / f"{kind}_failure_{m}_{reason}.png"))
+    return paths

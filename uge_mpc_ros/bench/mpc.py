@@ -55,16 +55,14 @@ class MpcBenchConfig:
 
 
 def specs(config: MpcBenchConfig) -> list[dict]:
-    out = []
+    """Ordered run-major, so an interrupted run leaves a balanced sample of every world and method."""
+    worlds = []
     for world_arg in config.worlds:
         path = resolve_world_path(world_arg)
-        world = World.load(path)
-        for method in config.methods:
-            for run in range(config.runs):
-                out.append({"method": method, "world": world.name, "world_file": str(path.resolve()),
-                            "run": run, "seed": config.seed + run, "budget": config.budget,
-                            "time_limit": config.time_limit})
-    return out
+        worlds.append((World.load(path).name, str(path.resolve())))
+    return [{"method": method, "world": name, "world_file": file, "run": run, "seed": config.seed + run,
+             "budget": config.budget, "time_limit": config.time_limit}
+            for run in range(config.runs) for name, file in worlds for method in config.methods]
 
 
 @lru_cache(maxsize=8)
@@ -129,10 +127,11 @@ def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figure
     written = [out_dir / "table.md"]
     written[0].write_text("\n".join(text), encoding="utf-8")
     if figures:
-        from .figures import mpc_bars, mpc_trajectories
+        from .figures import failure_pictures, mpc_bars, mpc_trajectories
 
         written += mpc_trajectories(trials, methods, out_dir)
         written.append(mpc_bars(summary, methods, out_dir))
+        written += failure_pictures(trials, methods, out_dir, "mpc")
     return written
 
 

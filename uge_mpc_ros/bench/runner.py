@@ -56,7 +56,7 @@ def _progress(total: int, desc: str):
                 self.n += k
                 print(f"{desc}: {self.n}/{total}", file=sys.stderr, flush=True)
 
-            def set_postfix_str(self, s: str) -> None:
+            def set_postfix_str(self, s: str, refresh: bool = True) -> None:
                 pass
 
             def close(self) -> None:
@@ -119,7 +119,7 @@ def run_trials(
         succeeded += bool(result.get("success"))
         save_results(path, data)
         bar.update(1)
-        bar.set_postfix_str(f"{result.get('method')} {result.get('world')} ok={succeeded}")
+        bar.set_postfix_str(f"{result.get('method')} {result.get('world')} ok={succeeded}", refresh=False)
 
     try:
         if jobs == 1 or len(todo) <= 1:

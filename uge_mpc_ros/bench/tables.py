@@ -69,8 +69,8 @@ def to_table(summary: dict, methods: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
-def to_iterations_table(summary: dict, methods: Sequence[str]) -> str:
-    """Mean iterations to the first success (successes only), same columns as Table I."""
+def to_iterations_table(summary: dict, methods: Sequence[str], field: str = "iters", digits: int = 1) -> str:
+    """Mean iterations (or another summary ``field``) over successes, same columns as Table I."""
     worlds = sorted({w for w, _, _ in summary}, key=lambda w: (w != "to_open", w))
     goals = []
     for w, g, _ in summary:
@@ -84,7 +84,7 @@ def to_iterations_table(summary: dict, methods: Sequence[str]) -> str:
         cells = []
         for g, w in cols:
             s = summary.get((w, g, m))
-            cells.append("--" if not s or s["iters"] is None else f"{s['iters']:.1f}")
+            cells.append("--" if not s or s.get(field) is None else f"{s[field]:.{digits}f}")
         lines.append(f"| {METHOD_NAMES.get(m, m)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

@@ -8,6 +8,7 @@ region without collision. The same trial seed is used for every method and goal.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -83,7 +84,9 @@ def run_trial(spec: dict) -> dict:
     vehicle = VehicleConfig()
     settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"])
     controller = make_controller(spec["method"], vehicle, CostConfig(lambda_obs=TO_LAMBDA_OBS), **settings)
+    cpu_start = time.process_time()  # CPU time: far less sensitive than wall time to a shared machine
     result = optimise_to_goal(controller, costmap, world.start, np.asarray(spec["goal"]), spec["max_iters"])
+    cpu_s = time.process_time() - cpu_start
     plan = result.plan
     return {
         **{k: spec[k] for k in ("method", "world", "world_file", "goal", "goal_index", "trial", "seed",
@@ -91,6 +94,7 @@ def run_trial(spec: dict) -> dict:
         "success": bool(result.success),
         "iterations": int(result.iterations),
         "wall_s": round(float(result.wall_s), 4),
+        "cpu_s": round(float(cpu_s), 4),
         "reason": "goal" if result.success else ("collision" if plan.collided else "max_iters"),
         "rollouts_max": int(result.rollouts_max),
         "final_cost": round(float(plan.cost), 2),
@@ -108,7 +112,9 @@ def summarise(trials: list[dict]) -> dict:
         ok = [r for r in rows if r["success"]]
         out[key] = {
             "goal_index": rows[0]["goal_index"], "n": len(rows), "sr": len(ok) / len(rows),
-            "time": float(np.mean([r["wall_s"] for r in ok])) if ok else None,
+            "wall": float(np.mean([r["wall_s"] for r in ok])) if ok else None,
+            # the table's time: CPU seconds of the trial's process (wall time on an unloaded core)
+            "time": float(np.mean([r.get("cpu_s", r["wall_s"]) for r in ok])) if ok else None,
             "iters": float(np.mean([r["iterations"] for r in ok])) if ok else None,
         }
     return out
@@ -126,9 +132,15 @@ def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figure
         "# Table I: trajectory optimisation (ours / paper in brackets)",
         "",
         f"Budget {meta.get('budget')} rollouts per iteration, at most {meta.get('max_iters')} iterations, "
-        f"{len(trials)} trials. Cells: success rate / mean wall time (s) to the first success, successes only.",
+        f"{len(trials)} trials. Cells: success rate / mean time (s) to the first success, successes only; "
+        "time = CPU time of the trial's process (single-threaded: the wall time on an unloaded core; the "
+        "machine was shared, so wall times below are inflated by other load).",
         "",
         to_table(summary, methods),
+        "",
+        "Mean wall-clock time (s) to the first success (successes only):",
+        "",
+        to_iterations_table(summary, methods, field="wall", digits=2),
         "",
         "Mean iterations to the first success (successes only):",
         "",
@@ -140,10 +152,11 @@ def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figure
     written = [out_dir / "table.md"]
     written[0].write_text("\n".join(text), encoding="utf-8")
     if figures:
-        from .figures import to_bars, to_trajectories
+        from .figures import failure_pictures, to_bars, to_trajectories
 
         written += to_trajectories(trials, methods, out_dir)
         written.append(to_bars(summary, methods, out_dir))
+        written += failure_pictures(trials, methods, out_dir, "to")
     return written
 
 

@@ -63,9 +63,24 @@ def machine() -> dict:
             "platform": platform.platform()}
 
 
+def code_version() -> str | None:
+    """The checkout's commit (+ '-dirty' with local changes), or None outside a git checkout."""
+    import subprocess
+
+    root = Path(__file__).resolve().parents[2]
+    try:
+        head = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", "HEAD"], capture_output=True,
+                              text=True, timeout=5, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=5).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return head + ("-dirty" if dirty else "")
+
+
 def _run_meta(args: argparse.Namespace) -> dict:
     return {"command": "uge-mpc " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[0].endswith("uge-mpc")
-            else None, "jobs": args.jobs, "machine": machine(), "date": time.strftime("%Y-%m-%d")}
+            else None, "jobs": args.jobs, "machine": machine(), "code": code_version(), "date": time.strftime("%Y-%m-%d")}
 
 
 def run(args: argparse.Namespace) -> int:

@@ -1,0 +1,135 @@
+"""Small versions of ``uge-mpc bench to`` and ``bench mpc``: files, fields, resume, seeds, and
+the hard case the paper is about (UGE-MPC reaches the goal behind the robot where MPPI cannot)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros import cli
+from uge_mpc_ros.bench import mpc as bench_mpc
+from uge_mpc_ros.bench import to as bench_to
+from uge_mpc_ros.bench.settings import method_settings
+from uge_mpc_ros.controllers import BudgetError
+from uge_mpc_ros.sim import REASONS
+from uge_mpc_ros.world import resolve_world_path
+
+TO_FIELDS = {"method", "world", "goal", "seed", "success", "iterations", "wall_s", "reason", "path"}
+MPC_FIELDS = {"method", "world", "seed", "success", "sim_time_s", "wall_s", "reason", "path"}
+
+
+def results(out):
+    return json.loads((out / "results.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def to_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("to")
+    code = cli.main(["bench", "to", "--worlds", "to_open", "--methods", "mppi,uge", "--trials", "2",
+                     "--budget", "256", "--max-iters", "8", "--jobs", "1", "--out", str(out)])
+    return code, out
+
+
+def test_bench_to_writes_results_table_and_figures(to_run):
+    code, out = to_run
+    assert code == 0
+    data = results(out)
+    trials = data["trials"]
+    assert len(trials) == 6 * 2 * 2  # goals x methods x trials
+    for t in trials:
+        assert TO_FIELDS <= set(t)
+        assert t["world"] == "to_open" and t["method"] in ("mppi", "uge") and t["seed"] in (0, 1)
+        assert 1 <= t["iterations"] <= 8 and t["wall_s"] >= 0
+        assert t["success"] == (t["reason"] == "goal")
+    assert {tuple(t["goal"]) for t in trials} == {(6, 0), (6, -4), (-6, -4), (-6, 0), (-6, 4), (6, 4)}
+    assert data["meta"]["budget"] == 256
+    assert data["meta"]["methods"]["uge"]["rollouts_per_step"] <= 256
+    table = (out / "table.md").read_text()
+    assert "UGE-MPC" in table and "MPPI" in table and "(0.00 / --)" in table  # paper: MPPI fails (-6, 0)
+    for png in ("to_trajectories_to_open.png", "to_bars.png"):
+        assert (out / png).stat().st_size > 10_000
+
+
+def test_bench_to_resume_skips_done_trials(to_run, monkeypatch):
+    _, out = to_run
+    before = {json.dumps([t["method"], t["goal"], t["seed"]]): t["wall_s"] for t in results(out)["trials"]}
+    ran = []
+    real = bench_to.run_trial
+
+    def counting(spec):
+        ran.append(spec)
+        return real(spec)
+
+    monkeypatch.setattr(bench_to, "run_trial", counting)
+    code = cli.main(["bench", "to", "--worlds", "to_open", "--methods", "mppi,uge", "--trials", "3",
+                     "--budget", "256", "--max-iters", "8", "--jobs", "1", "--out", str(out), "--resume",
+                     "--no-figures"])
+    assert code == 0
+    assert len(ran) == 12 and {s["seed"] for s in ran} == {2}  # only the new third trial of each pair
+    after = results(out)["trials"]
+    assert len(after) == 36
+    kept = {json.dumps([t["method"], t["goal"], t["seed"]]): t["wall_s"] for t in after if t["seed"] < 2}
+    assert kept == before  # done trials are kept as they were, not re-run
+
+
+def test_resume_with_another_budget_is_refused(to_run, capsys):
+    _, out = to_run
+    code = cli.main(["bench", "to", "--worlds", "to_open", "--methods", "mppi", "--trials", "1",
+                     "--budget", "512", "--max-iters", "8", "--jobs", "1", "--out", str(out), "--resume"])
+    assert code == 2 and "budget" in capsys.readouterr().err
+
+
+def test_same_seed_same_trial_and_parallel_jobs_agree(tmp_path):
+    spec = bench_to.specs(bench_to.ToBenchConfig(worlds=("to_cluttered",), methods=("svmpc",), trials=1,
+                                                 budget=128, max_iters=5))[3]
+    a, b = bench_to.run_trial(spec), bench_to.run_trial(spec)
+    assert a["path"] == b["path"] and a["iterations"] == b["iterations"]
+    config = bench_to.ToBenchConfig(worlds=("to_open",), methods=("mppi",), trials=2, budget=64, max_iters=3)
+    one = bench_to.main(config, tmp_path / "j1", jobs=1, figures=False)["trials"]
+    two = bench_to.main(config, tmp_path / "j2", jobs=2, figures=False)["trials"]
+    assert [t["path"] for t in one] == [t["path"] for t in two]
+
+
+def test_uge_solves_the_goal_behind_the_robot_where_mppi_fails():
+    """to_open, goal (-6, 0) (a U-turn), budget 512, seed 0, 100 iterations: the paper's hard case."""
+    world_file = str(resolve_world_path("to_open").resolve())
+    outcome = {}
+    for method in ("mppi", "uge"):
+        spec = {"method": method, "world": "to_open", "world_file": world_file, "goal": [-6.0, 0.0],
+                "goal_index": 3, "trial": 0, "seed": 0, "budget": 512, "max_iters": 100}
+        outcome[method] = bench_to.run_trial(spec)
+    assert not outcome["mppi"]["success"] and outcome["mppi"]["iterations"] == 100
+    assert outcome["uge"]["success"]
+    end = np.asarray(outcome["uge"]["path"])
+    assert np.min(np.hypot(end[:, 0] + 6.0, end[:, 1])) <= 0.25
+
+
+def test_bench_mpc_writes_results_table_and_figures(tmp_path):
+    out = tmp_path / "mpc"
+    code = cli.main(["bench", "mpc", "--worlds", "mpc_1", "--methods", "mppi,uge", "--runs", "1",
+                     "--budget", "128", "--time-limit", "2", "--jobs", "1", "--out", str(out)])
+    assert code == 0
+    data = results(out)
+    assert len(data["trials"]) == 2
+    for t in data["trials"]:
+        assert MPC_FIELDS <= set(t)
+        assert t["reason"] in REASONS and t["success"] == (t["reason"] == "goal")
+        assert 0 < t["sim_time_s"] <= 2.0 and t["wall_s"] > 0
+        assert np.allclose(t["path"][0], [2.0, 2.0])
+    assert data["meta"]["time_limit"] == 2.0 and data["meta"]["control_period"] == 0.1
+    assert "Table II" in (out / "table.md").read_text()
+    for png in ("mpc_trajectories_mpc_1.png", "mpc_bars.png"):
+        assert (out / png).stat().st_size > 10_000
+    # run-major order: an interrupted run has every world and method at run 0 first
+    specs = bench_mpc.specs(bench_mpc.MpcBenchConfig(worlds=("mpc_1", "mpc_2"), methods=("mppi", "uge"), runs=2))
+    assert [s["run"] for s in specs[:4]] == [0, 0, 0, 0]
+
+
+def test_bad_arguments_fail_cleanly(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["bench", "to", "--methods", "mppi,nope", "--out", str(tmp_path)])
+    assert exc.value.code == 2 and "nope" in capsys.readouterr().err
+    assert cli.main(["bench", "mpc", "--worlds", "no_such_world", "--out", str(tmp_path)]) == 2
+    assert cli.main(["bench", "mpc", "--time-limit", "-1", "--out", str(tmp_path)]) == 2
+    with pytest.raises(BudgetError):
+        method_settings("uge", 8)

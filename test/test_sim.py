@@ -1,0 +1,115 @@
+"""The closed-loop simulator: how runs end (wall, goal, time limit), the swept goal test, seeds."""
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros.controllers import Controller, MppiConfig, make_controller
+from uge_mpc_ros.cost import CostConfig
+from uge_mpc_ros.lidar import LidarConfig
+from uge_mpc_ros.sim import SimConfig, segment_point_distance, simulate
+from uge_mpc_ros.world import World
+
+
+class Constant(Controller):
+    """Always the same command: drives the plant blind, to test the referee."""
+
+    name = "constant"
+    config_type = MppiConfig
+    command = (2.0, 0.0)
+
+    def _iterate(self, state, costmap, goal):
+        self.nominal = np.tile(self.command, (self.config.horizon, 1))
+        return {}
+
+
+def constant(v: float, delta: float = 0.0) -> Constant:
+    c = Constant(MppiConfig(horizon=10, sample_budget=1))
+    c.command = (v, delta)
+    return c
+
+
+def box_world(goal=(9.0, 9.0), goal_radius=0.25, circles=()) -> World:
+    return World.from_dict({"name": "box", "bounds": [0, 0, 10, 10], "start": [2.0, 5.0, 0.0],
+                            "goals": [list(goal)], "goal_radius": goal_radius,
+                            "obstacles": {"circles": [list(c) for c in circles]}})
+
+
+VEHICLE_FRONT = 0.65  # footprint front ahead of the rear axle (offset 0.25 + length / 2)
+
+
+def test_driving_into_a_wall_ends_at_the_first_colliding_step():
+    world = box_world()
+    result = simulate(world, constant(2.0), config=SimConfig(time_limit=20.0))
+    assert result.reason == "collision" and not result.success
+    # The front reaches x = 10 after (10 - 0.65 - 2) / 2 m/s = 3.675 s: the step at 3.7 s.
+    assert result.sim_time_s == pytest.approx(3.7)
+    assert result.states[-1, 0] + VEHICLE_FRONT >= 10.0 > result.states[-2, 0] + VEHICLE_FRONT
+    assert len(result.states) == 75  # start + 74 plant steps of 0.05 s
+
+
+def test_reaching_the_goal_ends_the_run_with_success():
+    world = box_world(goal=(8.0, 5.0))
+    result = simulate(world, constant(2.0), config=SimConfig(time_limit=20.0))
+    assert result.success and result.reason == "goal"
+    # The rear axle enters the 0.25 m region at x = 7.75, after 2.875 s: the step at 2.9 s.
+    assert result.sim_time_s == pytest.approx(2.9)
+    assert result.goal_distance <= 0.25
+    assert result.control_steps == 29  # 10 Hz: two plant steps (58 in all) per control step
+    assert len(result.states) == 59
+
+
+def test_goal_between_two_plant_states_is_caught_on_the_swept_segment():
+    # 4 m/s moves 0.2 m per step; a 5 cm goal centred between two states is never *at* a state.
+    world = box_world(goal=(5.1, 5.0), goal_radius=0.05)
+    result = simulate(world, constant(4.0), config=SimConfig(time_limit=5.0))
+    assert result.success
+    assert np.min(np.hypot(result.states[:, 0] - 5.1, result.states[:, 1] - 5.0)) > 0.05
+    assert segment_point_distance(np.zeros(2), np.array([1.0, 0.0]), np.array([0.5, 0.3])) == pytest.approx(0.3)
+
+
+def test_standing_still_ends_at_the_time_limit():
+    result = simulate(box_world(), constant(0.0), config=SimConfig(time_limit=2.0))
+    assert result.reason == "time_limit" and not result.success
+    assert result.sim_time_s == pytest.approx(2.0)
+    assert result.control_steps == 20
+    assert np.allclose(result.states[-1], [2.0, 5.0, 0.0])
+
+
+def test_the_controller_avoids_what_the_lidar_shows():
+    # A post 3 m ahead on the line to the goal: the MPC must steer round it on the local map.
+    # (UGE: plain MPPI from standing still tends to stop in front of it, a local minimum.)
+    world = box_world(goal=(8.0, 5.0), circles=[(5.0, 5.0, 0.4)])
+    controller = make_controller("uge", cost=CostConfig(), sample_budget=256, seed=0)
+    result = simulate(world, controller, config=SimConfig(time_limit=15.0), seed=0)
+    assert result.success, result.reason
+    assert simulate(world, constant(2.0)).reason == "collision"  # driven blind, it hits the post
+
+
+def test_same_seed_same_run_and_noise_follows_the_seed():
+    world = box_world(goal=(8.0, 8.0), circles=[(5.0, 6.0, 0.5)])
+    noisy = SimConfig(time_limit=1.5, lidar=LidarConfig(num_beams=90, noise_std=0.05, dropout_prob=0.1))
+
+    def run(seed):
+        controller = make_controller("mppi", cost=CostConfig(), sample_budget=64, seed=seed)
+        return simulate(world, controller, config=noisy, seed=seed)
+
+    a, b, c = run(3), run(3), run(4)
+    assert np.array_equal(a.states, b.states) and np.array_equal(a.commands, b.commands)
+    assert not np.array_equal(a.states, c.states)
+
+
+def test_bad_configuration_is_refused():
+    with pytest.raises(ValueError, match="whole multiple"):
+        SimConfig(control_period=0.07)
+    with pytest.raises(ValueError, match="time_limit"):
+        SimConfig(time_limit=0.0)
+    controller = make_controller("mppi", sample_budget=16, dt=0.1)
+    with pytest.raises(ValueError, match="model_dt"):
+        simulate(box_world(), controller)
+
+
+def test_starting_in_collision_ends_at_once():
+    world = World.from_dict({"name": "tight", "bounds": [0, 0, 10, 10], "start": [0.1, 5.0, 0.0],
+                             "goals": [[9.0, 9.0]]})
+    result = simulate(world, constant(1.0))
+    assert result.reason == "collision" and result.sim_time_s == 0.0 and result.control_steps == 0
