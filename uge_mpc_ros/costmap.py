@@ -44,8 +44,12 @@ class CircleFootprint:
 
     @classmethod
     def covering(cls, vehicle: VehicleConfig) -> "CircleFootprint":
-        """Smallest row of circles whose union covers the footprint rectangle."""
-        count = max(1, math.ceil(vehicle.length / vehicle.width))
+        """A row of circles whose union covers the footprint rectangle.
+
+        One more circle than the minimum ceil(length / width): for the 0.8 x 0.5 m truck, 3
+        circles of 0.283 m over-approximate the long sides by 3.3 cm instead of 2 by 7 cm.
+        """
+        count = math.ceil(vehicle.length / vehicle.width) + 1
         spacing = vehicle.length / count
         start = vehicle.footprint_offset - vehicle.length / 2 + spacing / 2
         offsets = tuple(start + k * spacing for k in range(count))

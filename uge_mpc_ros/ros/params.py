@@ -9,7 +9,6 @@ budget arithmetic of ``BudgetError``) through, and the node returns that text as
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields
 from typing import Any, Mapping
 
@@ -249,7 +248,3 @@ def descriptor(spec: ParamSpec):
 def ros_value(value: Value) -> Value:
     """A value as rclpy declares it (tuples become lists)."""
     return list(value) if isinstance(value, tuple) else value
-
-
-def is_finite_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
