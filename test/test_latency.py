@@ -8,7 +8,8 @@ from uge_mpc_ros.cli import main
 def test_latency_command_writes_figures_per_method_and_budget(tmp_path, capsys):
     out = tmp_path / "lat.json"
     rc = main(["latency", "--methods", "mppi,uge", "--budgets", "64,128", "--horizon", "20",
-               "--repeat", "4", "--warmup", "1", "--json", str(out)])
+               "--repeat", "4", "--warmup", "1", "--json", str(out),
+               "--horizon-sweep", "10,20", "--plot", str(tmp_path / "lat.png")])
     assert rc == 0
     report = json.loads(out.read_text())
     for method in ("mppi", "uge"):
@@ -18,6 +19,8 @@ def test_latency_command_writes_figures_per_method_and_budget(tmp_path, capsys):
             assert 0 < entry["median_ms"] <= entry["p90_ms"] <= entry["p99_ms"] <= entry["max_ms"]
     assert report["results"]["mppi"]["64"]["ratio_to_mppi"] == 1.0
     assert report["config"]["horizon"] == 20
+    assert set(report["horizon_scaling"]["medians"]["uge"]) == {"10", "20"}
+    assert (tmp_path / "lat.png").stat().st_size > 1000
     printed = capsys.readouterr().out
     assert "uge" in printed and "x MPPI" in printed
 

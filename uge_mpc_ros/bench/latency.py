@@ -101,6 +101,47 @@ def run_latency(cfg: LatencyConfig, progress=None) -> dict:
     }
 
 
+def horizon_scaling(cfg: LatencyConfig, horizons: tuple[int, ...], budget: int) -> dict:
+    """Median step time per method and horizon at one budget: {method: {horizon: median_ms}}."""
+    world, scenes = scene(cfg.world)
+    out: dict[str, dict[str, float]] = {}
+    for method in cfg.methods:
+        out[method] = {}
+        for horizon in horizons:
+            sub = LatencyConfig(cfg.methods, (budget,), horizon, cfg.repeat, cfg.warmup, cfg.world, cfg.seed)
+            out[method][str(horizon)] = time_method(method, budget, sub, world, scenes)["median_ms"]
+    return out
+
+
+def plot_scaling(report: dict, path) -> None:
+    """Median step time against budget (and against horizon when measured)."""
+    import matplotlib.pyplot as plt
+
+    from .plots import METHOD_COLOURS, save
+
+    panels = 2 if "horizon_scaling" in report else 1
+    fig, axes = plt.subplots(1, panels, figsize=(5.5 * panels, 4), squeeze=False)
+    ax = axes[0, 0]
+    for method, per_budget in report["results"].items():
+        budgets = sorted(int(b) for b in per_budget)
+        ax.plot(budgets, [per_budget[str(b)]["median_ms"] for b in budgets], "o-",
+                color=METHOD_COLOURS.get(method), label=method)
+    ax.axhline(100, color="red", linestyle=":", label="10 Hz period")
+    ax.set(xlabel="sample budget (rollouts per step)", ylabel="median step time (ms)",
+           title=f"horizon {report['config']['horizon']} steps", xscale="log", yscale="log")
+    ax.legend(fontsize=8)
+    if panels == 2:
+        scaling = report["horizon_scaling"]
+        ax = axes[0, 1]
+        for method, per_h in scaling["medians"].items():
+            hs = sorted(int(h) for h in per_h)
+            ax.plot(hs, [per_h[str(h)] for h in hs], "o-", color=METHOD_COLOURS.get(method), label=method)
+        ax.set(xlabel="horizon (steps of 0.05 s)", ylabel="median step time (ms)",
+               title=f"budget {scaling['budget']}")
+        ax.legend(fontsize=8)
+    save(fig, path)
+
+
 def machine_description() -> dict[str, str]:
     model = "unknown"
     try:

@@ -35,10 +35,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--warmup", type=int, default=5, help="untimed warm-start steps per scene (default 5)")
     p.add_argument("--world", default="mpc_1", help="world whose LiDAR costmap is the scene (default mpc_1)")
     p.add_argument("--json", type=Path, help="write the figures to this JSON file")
+    p.add_argument("--horizon-sweep", type=int_list, help="also time these horizons at the first budget")
+    p.add_argument("--plot", type=Path, help="draw step time against budget (and horizon) to this PNG")
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..bench.latency import LatencyConfig, format_table, run_latency
+    from ..bench.latency import LatencyConfig, format_table, horizon_scaling, plot_scaling, run_latency
 
     if args.repeat < 1 or args.horizon < 2 or args.warmup < 0:
         raise ValueError("--repeat must be >= 1, --horizon >= 2, --warmup >= 0")
@@ -50,6 +52,16 @@ def run(args: argparse.Namespace) -> int:
     report = run_latency(cfg, progress)
     print(f"one control step, {cfg.horizon} steps horizon, single-threaded, {report['machine']['cpu']}")
     print(format_table(report))
+    if args.horizon_sweep:
+        budget = cfg.budgets[0]
+        medians = horizon_scaling(cfg, tuple(args.horizon_sweep), budget)
+        report["horizon_scaling"] = {"budget": budget, "medians": medians}
+        print(f"median ms by horizon at budget {budget}:")
+        for method, per_h in medians.items():
+            print(f"  {method:<10} " + "  ".join(f"{h}: {v:.2f}" for h, v in per_h.items()))
+    if args.plot:
+        plot_scaling(report, args.plot)
+        print(f"plot: {args.plot}")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(report, indent=2))
