@@ -158,11 +158,14 @@ def test_a_batch_is_costed_row_by_row() -> None:
     for k in range(8):
         one = trajectory_cost(states[k:k + 1], controls[k:k + 1], cm, goal, CFG)
         assert batch.total[k] == one.total[0]
-        assert (batch.collided[k], batch.reached[k], batch.end_index[k]) == (one.collided[0], one.reached[0], one.end_index[0])
+        for name in ("collided", "reached", "end_index"):
+            assert getattr(batch, name)[k] == getattr(one, name)[0]
     assert np.all(np.isfinite(batch.total))
 
 
 def test_invalid_cost_config_is_refused() -> None:
-    for bad in (dict(lambda_obs=-1.0), dict(lambda_dist=float("nan")), dict(goal_radius=0.0), dict(c_collided=float("inf"))):
+    bad_settings = (dict(lambda_obs=-1.0), dict(lambda_dist=float("nan")), dict(goal_radius=0.0),
+                    dict(c_collided=float("inf")))
+    for bad in bad_settings:
         with pytest.raises(ValueError, match=next(iter(bad))):
             CostConfig(**bad)

@@ -87,14 +87,15 @@ def footprint_xy(states: np.ndarray, vehicle: VehicleConfig) -> np.ndarray:
 def test_footprint_collision_is_sound_and_tight_against_exact_geometry(vehicle: VehicleConfig, angle: float) -> None:
     """Every pose whose exact rectangle overlaps an obstacle collides; every pose farther than
     the covering circles' overhang plus two cells does not."""
-    wall = affinity.rotate(shapely.Polygon([[2.0, -3.0], [4.0, -3.0], [4.0, 3.0], [2.0, 3.0]]), angle, origin=(2.0, 0.0))
+    upright = shapely.Polygon([[2.0, -3.0], [4.0, -3.0], [4.0, 3.0], [2.0, 3.0]])
+    wall = affinity.rotate(upright, angle, origin=(2.0, 0.0))
     disc = (0.5, 2.2, 0.4)
     res = 0.05
     cm = Costmap.from_shapes((-2.0, -3.0, 6.0, 3.5), np.array([disc]), [np.array(wall.exterior.coords)[:-1]],
                              vehicle, resolution=res)
     obstacles = shapely.union(wall, shapely.Point(disc[:2]).buffer(disc[2], quad_segs=64))
     rng = np.random.default_rng(int(angle))
-    states = np.column_stack([rng.uniform(-0.5, 2.6, 4000), rng.uniform(-1.0, 2.6, 4000), rng.uniform(-math.pi, math.pi, 4000)])
+    states = rng.uniform([-0.5, -1.0, -math.pi], [2.6, 2.6, math.pi], (4000, 3))
     rects = shapely.polygons(footprint_xy(states, vehicle))
     overlaps = shapely.intersects(rects, obstacles)
     distance = shapely.distance(rects, obstacles)

@@ -91,7 +91,8 @@ def test_per_step_factorisation_equals_stacked_block_diagonal() -> None:
         dense_a, dense_b = block_diag(*blocks_a), block_diag(*blocks_b)
         expected = log_bc_precision_form(mu_a.ravel(), dense_a, mu_b.ravel(), dense_b)
         assert got == pytest.approx(expected, rel=1e-9)
-        assert log_bhattacharyya_dense(mu_a.ravel(), dense_a, mu_b.ravel(), dense_b) == pytest.approx(expected, rel=1e-9)
+        core_dense = log_bhattacharyya_dense(mu_a.ravel(), dense_a, mu_b.ravel(), dense_b)
+        assert core_dense == pytest.approx(expected, rel=1e-9)
 
 
 def test_broadcasting_and_precomputed_logdets_match_pairwise_calls() -> None:
@@ -169,7 +170,7 @@ def test_closed_form_matches_monte_carlo(dim: int, seed: int) -> None:
 
 # --- Hellinger and saturation -----------------------------------------------------------------
 def test_hellinger_is_exact_near_zero_and_clamped() -> None:
-    assert hellinger_sq(np.array(-1e-14)) == pytest.approx(1e-14, rel=1e-9)  # 1 - exp would give ~1e-14 +- 1e-16
+    assert hellinger_sq(np.array(-1e-14)) == pytest.approx(1e-14, rel=1e-9, abs=0)  # 1 - exp(-1e-14) = 9.992e-15
     assert hellinger_sq(np.array(0.0)) == 0.0
     assert hellinger_sq(np.array(1e-15)) == 0.0  # a rounding-positive log BC is BC = 1, never H^2 < 0
     assert hellinger_sq(np.array(-np.inf)) == 1.0

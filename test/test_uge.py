@@ -12,8 +12,8 @@ from uge_mpc_ros.cost import CostConfig
 from uge_mpc_ros.costmap import Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.gaussian import hellinger_sq, log_bhattacharyya
-from uge_mpc_ros.world import World
 from uge_mpc_ros.trajopt import optimise_to_goal, straight_nominal
+from uge_mpc_ros.world import World
 
 SEEDS = range(10)
 START = np.zeros(3)

@@ -1,0 +1,195 @@
+"""rosbag2 record and play with the ``rosbags`` library (no rosbag2_py / ros2 CLI needed).
+
+Recording subscribes with ``raw=True`` and writes the CDR bytes as received; playing
+publishes those bytes unchanged at the recorded pace. Reading decodes with a rosbags
+typestore (ROS 2 Jazzy plus the Ackermann messages), so offline replay needs no DDS. The log
+time of a message is the recorder's clock at reception, as with ``ros2 bag record``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterable, Iterator, NamedTuple
+
+from rosbags.rosbag2 import Reader, StoragePlugin, Writer
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+# What a closed-loop run records: topic -> message type.
+TOPICS: dict[str, str] = {
+    "/scan": "sensor_msgs/msg/LaserScan",
+    "/odom": "nav_msgs/msg/Odometry",
+    "/cmd_vel": "geometry_msgs/msg/Twist",
+    "/drive": "ackermann_msgs/msg/AckermannDriveStamped",
+    "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
+    "/goal_pose": "geometry_msgs/msg/PoseStamped",
+    "/uge_mpc_node/config": "std_msgs/msg/String",
+    "/fake_lidar_node/status": "std_msgs/msg/String",
+}
+LATCHED = {"/uge_mpc_node/config", "/fake_lidar_node/status"}
+STORAGES = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
+_ACKERMANN = ("AckermannDrive", "AckermannDriveStamped")
+
+
+class BagMessage(NamedTuple):
+    topic: str
+    msgtype: str
+    log_ns: int
+    msg: Any  # decoded (rosbags dataclass) or raw bytes
+
+
+@lru_cache(maxsize=1)
+def typestore():
+    """Jazzy's types plus ackermann_msgs, read from its installed .msg files."""
+    store = get_typestore(Stores.ROS2_JAZZY)
+    folder = _ackermann_msg_dir()
+    types: dict = {}
+    for name in _ACKERMANN:  # AckermannDrive first: the stamped one refers to it
+        types.update(get_types_from_msg((folder / f"{name}.msg").read_text(), f"ackermann_msgs/msg/{name}"))
+    store.register(types)
+    return store
+
+
+def _ackermann_msg_dir() -> Path:
+    """The .msg files: installed package share (vehicle or venv), else the source tree."""
+    candidates = []
+    try:
+        from ament_index_python.packages import get_package_share_directory
+
+        candidates.append(Path(get_package_share_directory("ackermann_msgs")) / "msg")
+    except Exception:  # noqa: BLE001 - no ament index here (PyPI wheels): try the next place
+        pass
+    try:
+        import ackermann_msgs
+
+        # <prefix>/lib/pythonX.Y/site-packages/ackermann_msgs -> <prefix>/share/ackermann_msgs/msg
+        candidates.append(Path(ackermann_msgs.__file__).resolve().parents[4] / "share" / "ackermann_msgs" / "msg")
+    except ImportError:
+        pass
+    candidates.append(Path(__file__).resolve().parents[2] / "interfaces" / "ackermann_msgs" / "msg")
+    for folder in candidates:
+        if (folder / "AckermannDriveStamped.msg").is_file():
+            return folder
+    raise FileNotFoundError("ackermann_msgs .msg files not found in: " + ", ".join(map(str, candidates)))
+
+
+def message_class(msgtype: str):
+    """``sensor_msgs/msg/LaserScan`` -> the rclpy message class."""
+    package, kind, name = msgtype.split("/")
+    return getattr(importlib.import_module(f"{package}.{kind}"), name)
+
+
+def qos_for(topic: str):
+    """Sensor data for /scan (what the drivers offer), latched status/config, else reliable."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+
+    if topic == "/scan":
+        return qos_profile_sensor_data
+    if topic in LATCHED:
+        return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    return QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+
+
+# -- reading --------------------------------------------------------------------------------------
+def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode: bool = True) -> Iterator[BagMessage]:
+    """Messages of a bag (directory, .mcap or .db3) in log-time order."""
+    store = typestore()
+    wanted = None if topics is None else set(topics)
+    with Reader(Path(path)) as reader:
+        conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
+        if not conns:
+            return
+        for conn, log_ns, raw in reader.messages(connections=conns):
+            msg = store.deserialize_cdr(raw, conn.msgtype) if decode else bytes(raw)
+            yield BagMessage(conn.topic, conn.msgtype, int(log_ns), msg)
+
+
+def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
+    """topic -> (message type, count)."""
+    with Reader(Path(path)) as reader:
+        return {t: (info.msgtype, info.msgcount) for t, info in reader.topics.items()}
+
+
+# -- recording ------------------------------------------------------------------------------------
+class BagRecorder:
+    """Record topics of a running graph into a new bag through ``node``'s subscriptions."""
+
+    def __init__(self, node, path: str | Path, topics: dict[str, str] | None = None, storage: str = "mcap") -> None:
+        if storage not in STORAGES:
+            raise ValueError(f"storage={storage!r}: use one of {', '.join(STORAGES)}")
+        self.path = Path(path)
+        self.node = node
+        self.counts: dict[str, int] = {}
+        self.writer = Writer(self.path, version=9, storage_plugin=STORAGES[storage])
+        self.writer.open()
+        store = typestore()
+        self._conns = {}
+        self._subs = []
+        for topic, msgtype in (topics or TOPICS).items():
+            self._conns[topic] = self.writer.add_connection(topic, msgtype, typestore=store)
+            self.counts[topic] = 0
+            self._subs.append(node.create_subscription(
+                message_class(msgtype), topic, lambda raw, t=topic: self._write(t, raw), qos_for(topic), raw=True))
+        self.closed = False
+
+    def _write(self, topic: str, raw: bytes) -> None:
+        if self.closed:
+            return
+        self.writer.write(self._conns[topic], self.node.get_clock().now().nanoseconds, raw)
+        self.counts[topic] += 1
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        for sub in self._subs:
+            self.node.destroy_subscription(sub)
+        self.writer.close()
+
+
+# -- playing over DDS -----------------------------------------------------------------------------
+class BagPlayer:
+    """Publish a bag's raw CDR over DDS at its recorded pace (``rate`` times faster)."""
+
+    def __init__(self, node, path: str | Path, rate: float = 1.0, topics: Iterable[str] | None = None,
+                 duration: float | None = None) -> None:
+        if not rate > 0:
+            raise ValueError(f"rate={rate!r} must be > 0")
+        self.node, self.path, self.rate, self.duration = node, Path(path), float(rate), duration
+        available = bag_topics(path)
+        wanted = set(available) if topics is None else set(topics)
+        missing = wanted - set(available)
+        if missing:
+            raise ValueError(f"{path}: no topic(s) {', '.join(sorted(missing))}; it has {', '.join(sorted(available))}")
+        self.publishers = {t: node.create_publisher(message_class(available[t][0]), t, qos_for(t)) for t in sorted(wanted)}
+        self.published: dict[str, int] = {t: 0 for t in self.publishers}
+
+    def wait_for_subscribers(self, timeout: float = 5.0, settle: float = 0.3) -> bool:
+        """Until every publisher has a subscriber (or timeout), then a settle for matching to finish."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(p.get_subscription_count() > 0 for p in self.publishers.values()):
+                time.sleep(settle)
+                return True
+            time.sleep(0.02)
+        return False
+
+    def play(self) -> int:
+        """Blocking; returns the number of messages published."""
+        first = None
+        start = time.monotonic()
+        total = 0
+        for m in read_messages(self.path, self.publishers, decode=False):
+            first = m.log_ns if first is None else first
+            offset = (m.log_ns - first) * 1e-9
+            if self.duration is not None and offset > self.duration:
+                break
+            delay = start + offset / self.rate - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+            self.publishers[m.topic].publish(m.msg)
+            self.published[m.topic] += 1
+            total += 1
+        return total
