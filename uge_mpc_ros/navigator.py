@@ -126,6 +126,18 @@ class Navigator:
         self.misses = 0
         self.dropped_scans = 0
 
+    def warm_up(self) -> float:
+        """One throw-away cycle on a synthetic scan, so that the first real cycle is not slowed
+        by first-call costs; the controller is then reset to its seed (replay stays exact)."""
+        start = time.perf_counter()
+        scratch = RollingCostmap(self.settings.local_map, self.settings.vehicle)
+        angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+        scratch.update(np.zeros(3), np.where(np.abs(angles) < 0.3, 3.0, np.inf), -math.pi, angles[1] - angles[0],
+                       0.1, 10.0)
+        self.controller.optimise(np.zeros(3), scratch.costmap(), np.array([5.0, 0.0]))
+        self.controller.reset(seed=self.settings.controller.seed)
+        return time.perf_counter() - start
+
     # -- inputs -----------------------------------------------------------------------------------
     def reconfigure(self, settings: NavigatorSettings) -> None:
         """Take ``settings`` from the next cycle on (never in the middle of one)."""

@@ -72,7 +72,7 @@ class Plan:
     controls: np.ndarray  # (T, 2) the nominal sequence after the update (before any shift)
     states: np.ndarray  # (T+1, 3) that nominal rolled out without noise
     cost: float  # J of the nominal
-    collided: bool  # the nominal's footprint hits an obstacle of the costmap
+    collided: bool  # the nominal hits an obstacle of the costmap before reaching the goal
     reached: bool  # the nominal enters the goal region before any collision
     rollouts: int  # trajectories rolled through the dynamics in this iteration
     compute_s: float = 0.0

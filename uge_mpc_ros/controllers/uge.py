@@ -19,10 +19,12 @@ from ..costmap import Costmap
 from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya, trajectory_covariances
 from .base import Controller, SamplerConfig, mppi_update
 
-# Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between two
-# particles a few decimetres apart stays below 1 in float64 over 81 steps (so the score is
-# informative), small enough that it still separates trajectories (test_uge.py checks both).
-DEFAULT_Q = (0.05, 0.05, 0.002)
+# Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
+# initial particles stays well below 1 in float64 over 81 steps (median 0.32), so the score is
+# informative, while separated particles still reach H^2 ~ 1 (test_uge.py checks both). Against
+# diag(0.05, 0.05, 0.002): 38/40 vs 34/40 seeds solve the goal behind the robot at 512
+# (docs/algorithms-notes.md).
+DEFAULT_Q = (0.2, 0.2, 0.01)
 
 
 @dataclass(frozen=True)

@@ -48,6 +48,7 @@ class ControllerNode(Node):
             raise StartupError(f"invalid parameters: {exc}") from exc
         self.navigator = Navigator(settings)
         self.navigator.set_goal(goal)
+        warm = self.navigator.warm_up()
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
         self._config_dirty = True  # publish the initial configuration with the first cycle
@@ -73,7 +74,7 @@ class ControllerNode(Node):
         self.timer = self.create_timer(1.0 / self.rate, self._on_timer)
         self.get_logger().info(
             f"{settings.method} at {self.rate:g} Hz, budget {settings.controller.sample_budget}, "
-            f"goal {None if goal is None else goal.tolist()}")
+            f"goal {None if goal is None else goal.tolist()}, warm-up {warm * 1e3:.0f} ms")
 
     # -- parameters -------------------------------------------------------------------------------
     def _validate(self, params: list[Parameter]) -> SetParametersResult:

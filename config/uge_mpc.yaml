@@ -1,0 +1,40 @@
+# Parameters of uge_mpc_node on the 1/5-scale truck (load with --params-file).
+# Every parameter the node declares is listed by `ros2 param list /uge_mpc_node` (or, without the
+# ros2 CLI, `uge-mpc params`); those not given here keep the defaults of the core dataclasses.
+# Floats must be written with a decimal point (ROS parameters are strictly typed).
+uge_mpc_node:
+  ros__parameters:
+    method: uge              # uge | mppi | log_mppi | mog_mppi | svmpc
+    sample_budget: 512       # rollouts per cycle
+    horizon: 80              # model steps (4 s at 0.05 s)
+    model_dt: 0.05           # s
+    control_rate: 10.0       # Hz; two model steps per control period
+    stale_timeout: 0.5       # s without odometry or scans -> zero command
+    latency_compensation: true
+    lidar_offset: 0.25       # m, LiDAR ahead of the rear axle
+    uge:
+      num_particles: 6
+      iterations: 8
+      mppi_samples: 126
+    vehicle:
+      wheelbase: 0.5
+      length: 0.8
+      width: 0.5
+      footprint_offset: 0.25
+      v_min: 0.0
+      # 4 m/s as in the paper. A lower limit was tried for the demo world (mpc_1) and made it
+      # worse: at 2-3 m/s the 4 s horizon sees less than the LiDAR does, the vehicle enters
+      # the cup and hits its inner corners (see README, "Running the nodes").
+      v_max: 4.0
+      max_steer: 0.5235987756  # 30 deg
+      allow_reverse: false
+    cost:
+      lambda_obs: 1000.0     # MPC setting of the paper
+      lambda_dist: 10.0
+    goal_radius: 0.25
+    local_map:
+      size: 20.0             # m, robot-centred window (the LiDAR sees 10 m)
+      resolution: 0.1
+    diagnostics: true
+    visualize: false
+    publish_costmap: false
