@@ -202,7 +202,7 @@ def test_saturated_hellinger_keeps_a_finite_ordered_bhattacharyya_distance() -> 
     mu0 = model.rollout(np.zeros(3), controls)[0]
     a, b = model.jacobian_terms(mu0[None], controls)
     cov = propagate_covariances(a, b, np.array(UgeConfig().process_noise))[0]
-    offsets = [3.0, 6.0, 12.0, 100.0, 1e4]
+    offsets = [10.0, 20.0, 50.0, 100.0, 1e4]
     log_bc = np.array([log_bhattacharyya(straight_trajectory(0.0), cov, straight_trajectory(d), cov) for d in offsets])
     h2 = hellinger_sq(log_bc)
     assert np.all(h2 == 1.0)

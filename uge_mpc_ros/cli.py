@@ -13,6 +13,9 @@ import sys
 SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "the main job: closed-loop run of fake LiDAR + controller nodes over DDS"),
     "trajopt": ("trajopt", "trajectory optimisation of one goal in a world, printed and drawn"),
+    "replay": ("replay", "re-run the controller on a bag offline (deterministic), or play it over DDS (--dds)"),
+    "record": ("record", "record the closed-loop topics to a bag (ros2 bag record without rosbag2)"),
+    "param": ("param", "list/get/set/describe a node's parameters (ros2 param without the ros2 CLI)"),
     "latency": ("latency", "time one control step per method and budget (single-threaded)"),
     "bench": ("bench", "paper benchmarks: 'bench to' (Table I) and 'bench mpc' (Table II)"),
 }

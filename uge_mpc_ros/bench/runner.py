@@ -38,7 +38,12 @@ def save_results(path: Path, data: dict) -> None:
     """Write atomically: a kill mid-write leaves the previous file intact."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(data, indent=1), encoding="utf-8")
+    # One trial per line: compact (paths are long) yet diffable.
+    head = {k: v for k, v in data.items() if k != "trials"}
+    lines = ",\n".join(json.dumps(t, separators=(",", ":")) for t in data["trials"])
+    opening = json.dumps(head, indent=1)[:-2] + "," if head else "{"
+    text = opening + '\n "trials": [\n' + lines + "\n ]\n}\n"
+    tmp.write_text(text, encoding="utf-8")
     os.replace(tmp, path)
 
 

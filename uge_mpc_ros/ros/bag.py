@@ -81,14 +81,15 @@ def message_class(msgtype: str):
     return getattr(importlib.import_module(f"{package}.{kind}"), name)
 
 
-def qos_for(topic: str):
+def qos_for(topic: str, publisher: bool = False):
     """Sensor data for /scan (what the drivers offer), latched status/config, else reliable."""
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
     if topic == "/scan":
         return qos_profile_sensor_data
-    if topic in LATCHED:
-        return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    if topic in LATCHED:  # a recorder keeps a few, so that none is overwritten before it is written
+        return QoSProfile(depth=1 if publisher else 10, reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
     return QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 
 
@@ -163,7 +164,7 @@ class BagPlayer:
         missing = wanted - set(available)
         if missing:
             raise ValueError(f"{path}: no topic(s) {', '.join(sorted(missing))}; it has {', '.join(sorted(available))}")
-        self.publishers = {t: node.create_publisher(message_class(available[t][0]), t, qos_for(t)) for t in sorted(wanted)}
+        self.publishers = {t: node.create_publisher(message_class(available[t][0]), t, qos_for(t, publisher=True)) for t in sorted(wanted)}
         self.published: dict[str, int] = {t: 0 for t in self.publishers}
 
     def wait_for_subscribers(self, timeout: float = 5.0, settle: float = 0.3) -> bool:

@@ -15,7 +15,8 @@ FORCED = {"FASTDDS_BUILTIN_TRANSPORTS": "SHM", "ROS_AUTOMATIC_DISCOVERY_RANGE": 
 # Any other RMW exits with 102 at rclpy.init() here; static peers / localhost-only would
 # re-enable UDP transports.
 UNSET = ("ROS_STATIC_PEERS", "ROS_LOCALHOST_ONLY", "RMW_IMPLEMENTATION")
-DOMAIN_IDS = (1, 101)  # inclusive; domain ids above 101 collide with ephemeral ports on Linux
+DOMAIN_IDS = (1, 101)  # random ids are drawn from these (inclusive); 0 is every graph's default
+VALID_IDS = (0, 101)  # above 101 the DDS ports collide with Linux's ephemeral ports
 
 
 def random_domain_id(rng: random.Random | None = None) -> int:
@@ -29,8 +30,8 @@ def apply(env: MutableMapping[str, str], domain_id: int | None = None) -> int:
     env.update(FORCED)
     if domain_id is None:
         domain_id = random_domain_id()
-    if not DOMAIN_IDS[0] <= int(domain_id) <= DOMAIN_IDS[1]:
-        raise ValueError(f"ROS_DOMAIN_ID={domain_id} must be in {DOMAIN_IDS[0]}..{DOMAIN_IDS[1]}")
+    if not VALID_IDS[0] <= int(domain_id) <= VALID_IDS[1]:
+        raise ValueError(f"ROS_DOMAIN_ID={domain_id} must be in {VALID_IDS[0]}..{VALID_IDS[1]}")
     env["ROS_DOMAIN_ID"] = str(int(domain_id))
     return int(domain_id)
 
