@@ -7,7 +7,7 @@ Run k uses seed ``seed + k`` for the controller and the LiDAR, whatever the meth
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
@@ -32,13 +32,14 @@ class MpcBenchConfig:
     budget: int = 2048
     time_limit: float = 60.0
     seed: int = 0
+    overrides: dict = field(default_factory=dict)  # --set KEY=VALUE for every method
 
     def __post_init__(self) -> None:
         if self.runs < 1:
             raise ValueError(f"runs ({self.runs}) must be >= 1")
         SimConfig(time_limit=self.time_limit)  # validates the time limit
         for m in self.methods:
-            method_settings(m, self.budget)
+            method_settings(m, self.budget, overrides=self.overrides)
 
     def meta(self) -> dict:
         sim = SimConfig(time_limit=self.time_limit)
@@ -50,7 +51,8 @@ class MpcBenchConfig:
                                                        if k != "inflation"},
             "inflation": sim.local_map.inflation.__dict__,
             "vehicle": VehicleConfig().__dict__,
-            "methods": {m: describe(m, self.budget) for m in self.methods},
+            "overrides": self.overrides,
+            "methods": {m: describe(m, self.budget, self.overrides) for m in self.methods},
         }
 
 
@@ -61,7 +63,7 @@ def specs(config: MpcBenchConfig) -> list[dict]:
         path = resolve_world_path(world_arg)
         worlds.append((World.load(path).name, str(path.resolve())))
     return [{"method": method, "world": name, "world_file": file, "run": run, "seed": config.seed + run,
-             "budget": config.budget, "time_limit": config.time_limit}
+             "budget": config.budget, "time_limit": config.time_limit, "overrides": config.overrides}
             for run in range(config.runs) for name, file in worlds for method in config.methods]
 
 
@@ -73,7 +75,8 @@ def _world(world_file: str) -> World:
 def run_trial(spec: dict) -> dict:
     world = _world(spec["world_file"])
     vehicle = VehicleConfig()
-    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"])
+    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"],
+                               overrides=spec.get("overrides"))
     controller = make_controller(spec["method"], vehicle, CostConfig(), **settings)
     sim = SimConfig(time_limit=spec["time_limit"])
     result = simulate(world, controller, vehicle, sim, seed=spec["seed"])
@@ -141,7 +144,7 @@ def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fa
 
     meta = {**config.meta(), **(run_meta or {})}
     data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
-                      desc="bench mpc", compare_meta=("budget", "time_limit"))
+                      desc="bench mpc", compare_meta=("budget", "time_limit", "overrides"))
     for path in report(data, out_dir, config.methods, figures):
         print(f"wrote {path}")
     return data

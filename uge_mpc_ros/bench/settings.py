@@ -13,8 +13,11 @@ from __future__ import annotations
 from ..controllers import METHODS, make_config
 
 
-def method_settings(method: str, budget: int, seed: int = 0) -> dict:
-    """Keyword settings for ``make_controller(method, ...)`` at ``budget`` rollouts per step."""
+def method_settings(method: str, budget: int, seed: int = 0, overrides: dict | None = None) -> dict:
+    """Keyword settings for ``make_controller(method, ...)`` at ``budget`` rollouts per step.
+
+    ``overrides`` (the benchmarks' ``--set``) replace settings for every method alike, which
+    is how the tuning study changes one knob for all methods at once."""
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
     settings: dict = {"sample_budget": int(budget), "seed": int(seed)}
@@ -27,13 +30,32 @@ def method_settings(method: str, budget: int, seed: int = 0) -> dict:
         settings.update(num_components=16)
     elif method == "svmpc":
         settings.update(num_particles=16)
+    for key, value in (overrides or {}).items():
+        settings[key] = tuple(value) if isinstance(value, list) else value
     make_config(method, **settings)  # validate now: a bad budget fails before any trial runs
     return settings
 
 
-def describe(method: str, budget: int) -> dict:
+def describe(method: str, budget: int, overrides: dict | None = None) -> dict:
     """Settings plus the rollout arithmetic, for results.json."""
-    settings = method_settings(method, budget)
+    settings = method_settings(method, budget, overrides=overrides)
     used, arithmetic = make_config(method, **settings).rollouts_per_step()
     settings.pop("seed")
+    settings = {k: list(v) if isinstance(v, tuple) else v for k, v in settings.items()}
     return {"settings": settings, "rollouts_per_step": used, "arithmetic": arithmetic}
+
+
+def parse_overrides(items: list[str] | None) -> dict:
+    """``["temperature=0.01", "noise_std=[1.0, 0.35]"]`` -> dict (values parsed as YAML)."""
+    import yaml
+
+    out: dict = {}
+    for item in items or ():
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise ValueError(f"--set {item!r}: expected KEY=VALUE")
+        try:
+            out[key.strip()] = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise ValueError(f"--set {item!r}: cannot parse the value ({exc})") from exc
+    return out

@@ -9,7 +9,7 @@ region without collision. The same trial seed is used for every method and goal.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 import numpy as np
@@ -35,19 +35,22 @@ class ToBenchConfig:
     budget: int = 2048
     max_iters: int = 100
     seed: int = 0
+    overrides: dict = field(default_factory=dict)  # --set KEY=VALUE for every method
+    goals: tuple[int, ...] = ()  # only these goal indices of each world (default all)
 
     def __post_init__(self) -> None:
         if self.trials < 1 or self.max_iters < 1:
             raise ValueError(f"trials ({self.trials}) and max-iters ({self.max_iters}) must be >= 1")
         for m in self.methods:
-            method_settings(m, self.budget)  # unknown method or impossible budget: fail now
+            method_settings(m, self.budget, overrides=self.overrides)  # unknown method or impossible budget: fail now
 
     def meta(self) -> dict:
         return {
             "benchmark": "to", "budget": self.budget, "max_iters": self.max_iters,
             "trials": self.trials, "seed": self.seed, "lambda_obs": TO_LAMBDA_OBS,
             "vehicle": VehicleConfig().__dict__,
-            "methods": {m: describe(m, self.budget) for m in self.methods},
+            "overrides": self.overrides,
+            "methods": {m: describe(m, self.budget, self.overrides) for m in self.methods},
         }
 
 
@@ -61,6 +64,8 @@ def specs(config: ToBenchConfig) -> list[dict]:
         path = resolve_world_path(world_arg)
         world = World.load(path)
         for goal_index, goal in enumerate(world.goals):
+            if config.goals and goal_index not in config.goals:
+                continue
             for method in config.methods:
                 for trial in range(config.trials):
                     out.append({
@@ -68,6 +73,7 @@ def specs(config: ToBenchConfig) -> list[dict]:
                         "goal": [float(goal[0]), float(goal[1])], "goal_index": goal_index,
                         "trial": trial, "seed": trial_seed(config.seed, trial),
                         "budget": config.budget, "max_iters": config.max_iters,
+                        "overrides": config.overrides,
                     })
     return out
 
@@ -82,7 +88,8 @@ def run_trial(spec: dict) -> dict:
     """One trial (module-level so worker processes can run it)."""
     world, costmap = _world_and_map(spec["world_file"])
     vehicle = VehicleConfig()
-    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"])
+    settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"],
+                               overrides=spec.get("overrides"))
     controller = make_controller(spec["method"], vehicle, CostConfig(lambda_obs=TO_LAMBDA_OBS), **settings)
     cpu_start = time.process_time()  # CPU time: far less sensitive than wall time to a shared machine
     result = optimise_to_goal(controller, costmap, world.start, np.asarray(spec["goal"]), spec["max_iters"])
@@ -166,7 +173,7 @@ def main(config: ToBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fal
 
     meta = {**config.meta(), **(run_meta or {})}
     data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
-                      desc="bench to", compare_meta=("budget", "max_iters"))
+                      desc="bench to", compare_meta=("budget", "max_iters", "overrides"))
     for path in report(data, out_dir, config.methods, figures):
         print(f"wrote {path}")
     return data

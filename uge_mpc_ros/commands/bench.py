@@ -34,6 +34,8 @@ def _common(p: argparse.ArgumentParser, worlds: str) -> None:
     p.add_argument("--seed", type=int, default=0, help="trial k uses seed + k, for every method (default 0)")
     p.add_argument("--resume", action="store_true", help="skip trials already in OUT/results.json")
     p.add_argument("--no-figures", action="store_true", help="write results.json and table.md only")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", dest="overrides",
+                   help="controller setting for every method, e.g. temperature=0.01 (repeatable; tuning)")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -42,6 +44,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     _common(to, "to_open to_cluttered")
     to.add_argument("--trials", type=int, default=10, help="seeded trials per goal and method (default 10)")
     to.add_argument("--max-iters", type=int, default=100, help="iterations before a trial fails (default 100)")
+    to.add_argument("--goals", nargs="+", type=int, default=(), metavar="INDEX",
+                    help="only these goals (0-based index in the world file; default all)")
     to.add_argument("--out", type=Path, default=Path("results/table1"), help="output folder")
     mpc = sub.add_parser("mpc", help="Table II: closed-loop MPC with LiDAR in unknown worlds")
     _common(mpc, "mpc_1 ... mpc_5")
@@ -87,12 +91,15 @@ def run(args: argparse.Namespace) -> int:
     if args.budget < 1 or args.jobs < 1:
         raise ValueError(f"--budget ({args.budget}) and --jobs ({args.jobs}) must be >= 1")
     run_meta = _run_meta(args)
+    from ..bench.settings import parse_overrides
+
+    overrides = parse_overrides(args.overrides)
     if args.bench == "to":
         from ..bench import to
 
         config = to.ToBenchConfig(worlds=tuple(args.worlds or to.DEFAULT_WORLDS), methods=args.methods,
                                   trials=args.trials, budget=args.budget, max_iters=args.max_iters,
-                                  seed=args.seed)
+                                  seed=args.seed, overrides=overrides, goals=tuple(args.goals))
         to.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
                 run_meta=run_meta)
     else:
@@ -100,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
 
         config = mpc.MpcBenchConfig(worlds=tuple(args.worlds or mpc.DEFAULT_WORLDS), methods=args.methods,
                                     runs=args.runs, budget=args.budget, time_limit=args.time_limit,
-                                    seed=args.seed)
+                                    seed=args.seed, overrides=overrides)
         mpc.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
                  run_meta=run_meta)
     return 0

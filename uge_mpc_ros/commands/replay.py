@@ -27,6 +27,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--per-cycle", action="store_true", help="print one line per cycle")
     p.add_argument("--dds", action="store_true", help="publish the bag's messages over DDS at the recorded pace")
     p.add_argument("--topics", nargs="+", default=None, help="--dds: only these topics")
+    p.add_argument("--start", type=float, default=0.0, help="--dds: skip this many seconds of the bag")
     p.add_argument("--duration", type=float, default=None, help="--dds: stop after this many seconds of bag time")
     p.add_argument("--wait", type=float, default=0.0, help="--dds: wait up to this long for subscribers first")
     p.add_argument("--domain-id", type=int, default=None, help="--dds: ROS_DOMAIN_ID (default: the environment's, else 0)")
@@ -110,7 +111,8 @@ def play(args: argparse.Namespace) -> int:
     rclpy.init(domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
     node = rclpy.create_node("uge_mpc_bag_player")
     try:
-        player = BagPlayer(node, args.bag, rate=args.rate or 1.0, topics=args.topics, duration=args.duration)
+        player = BagPlayer(node, args.bag, rate=args.rate or 1.0, topics=args.topics, duration=args.duration,
+                            start=args.start)
         if args.wait > 0 and not player.wait_for_subscribers(args.wait):
             print(f"replay --dds: not every topic has a subscriber after {args.wait:g} s; playing anyway")
         print(f"playing {args.bag} on domain {domain}: {', '.join(player.publishers)}", flush=True)

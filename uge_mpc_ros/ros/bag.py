@@ -155,10 +155,12 @@ class BagPlayer:
     """Publish a bag's raw CDR over DDS at its recorded pace (``rate`` times faster)."""
 
     def __init__(self, node, path: str | Path, rate: float = 1.0, topics: Iterable[str] | None = None,
-                 duration: float | None = None) -> None:
+                 duration: float | None = None, start: float = 0.0) -> None:
         if not rate > 0:
             raise ValueError(f"rate={rate!r} must be > 0")
-        self.node, self.path, self.rate, self.duration = node, Path(path), float(rate), duration
+        if not start >= 0:
+            raise ValueError(f"start={start!r} must be >= 0 s")
+        self.node, self.path, self.rate, self.duration, self.start = node, Path(path), float(rate), duration, start
         available = bag_topics(path)
         wanted = set(available) if topics is None else set(topics)
         missing = wanted - set(available)
@@ -179,12 +181,14 @@ class BagPlayer:
 
     def play(self) -> int:
         """Blocking; returns the number of messages published."""
-        first = None
+        with Reader(self.path) as reader:
+            first = reader.start_time + int(self.start * 1e9)  # bag time where playing starts
         start = time.monotonic()
         total = 0
         for m in read_messages(self.path, self.publishers, decode=False):
-            first = m.log_ns if first is None else first
             offset = (m.log_ns - first) * 1e-9
+            if offset < 0:
+                continue
             if self.duration is not None and offset > self.duration:
                 break
             delay = start + offset / self.rate - time.monotonic()

@@ -174,7 +174,8 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
     from nav_msgs.msg import Odometry
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+    from sensor_msgs.msg import LaserScan
     from std_msgs.msg import String
 
     from ..world import World, resolve_world_path
@@ -204,6 +205,8 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
     latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     node.create_subscription(String, "/fake_lidar_node/status", lambda m: status.update(json.loads(m.data)), latched)
     node.create_subscription(Odometry, "/odom", lambda m: poses.append(pose_of_odom(m)), 100)
+    scans: list[int] = []
+    node.create_subscription(LaserScan, "/scan", lambda raw: scans.append(len(raw)), qos_profile_sensor_data, raw=True)
 
     def on_diag(msg) -> None:
         rec = parse_diagnostics(msg)
@@ -224,8 +227,6 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
     try:
         procs["fake_lidar_node"] = start_process(node_command(FAKE_LIDAR_MODULE, None, lidar_params), env,
                                                  logs["fake_lidar_node"])
-        procs["uge_mpc_node"] = start_process(node_command(CONTROLLER_MODULE, cfg.params_file, controller_params),
-                                              env, logs["uge_mpc_node"])
         next_report = start + 5.0
         while True:
             executor.spin_once(timeout_sec=0.05)
@@ -233,6 +234,16 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
             if any(p.poll() is not None for p in procs.values()):
                 outcome = "node_exited"
                 break
+            if "uge_mpc_node" not in procs:
+                # The controller starts once this process hears the fake LiDAR, so that the bag
+                # holds every scan the controller fuses (replay then reproduces it exactly).
+                if status and poses and scans:
+                    procs["uge_mpc_node"] = start_process(
+                        node_command(CONTROLLER_MODULE, cfg.params_file, controller_params), env, logs["uge_mpc_node"])
+                elif now - start > cfg.startup_timeout:
+                    outcome = "no_start"
+                    break
+                continue
             if goal_sent is None:
                 # Discovery between processes occasionally takes one announcement period (~3 s):
                 # the goal goes out only once this process hears both nodes on every topic, so

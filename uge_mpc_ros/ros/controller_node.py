@@ -20,6 +20,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -170,6 +171,8 @@ class ControllerNode(Node):
     def shutdown(self) -> None:
         """Last words: a zero command, so the vehicle does not keep the last one."""
         self._publish_command(np.zeros(2), self.get_clock().now().nanoseconds)
+        for pub in (self.cmd_pub, self.drive_pub):  # delivered before the writers go away
+            pub.wait_for_all_acked(Duration(seconds=1.0))
         self.get_logger().info(f"stopping after {self.navigator.cycles} cycles, "
                                f"{self.navigator.misses} deadline misses")
 

@@ -121,9 +121,11 @@ def load_bag(path: str | Path) -> BagData:
 
 
 def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str, Any] | None = None,
-               goal: np.ndarray | None = None, rate: float | None = None, plan_every: int = 10) -> ReplayResult:
+               goal: np.ndarray | None = None, rate: float | None = None, plan_every: int = 10,
+               max_cycles: int | None = None) -> ReplayResult:
     """Re-run the navigator on a bag. ``method`` / ``overrides`` change the recorded parameters;
-    ``goal`` replaces the recorded one; ``rate`` forces the fixed-rate grid at that rate."""
+    ``goal`` replaces the recorded one; ``rate`` forces the fixed-rate grid at that rate;
+    ``max_cycles`` stops early."""
     data = load_bag(path)
     if not data.odom or not data.scans:
         raise ValueError(f"{path}: replay needs /odom and /scan messages (found {len(data.odom)} and {len(data.scans)})")
@@ -147,6 +149,9 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         end = max(data.odom[-1][0], data.scans[-1][0])
         schedule = [(t, t, t) for t in range(data.odom[0][0], end + 1, step)]
         mode = f"grid at {hz:g} Hz"
+    schedule = schedule[:max_cycles]
+    if not schedule:
+        raise ValueError(f"{path}: nothing to replay (no cycles)")
     recorded = _recorded_commands(data, use_recorded)
 
     first_values = values_at(schedule[0][0])

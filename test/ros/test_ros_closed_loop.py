@@ -1,0 +1,97 @@
+"""Closed loop over real DDS: fake LiDAR + controller processes reach an MPC world's goal; the
+run's bag replays offline (exactly) and over DDS (values round-trip)."""
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros.ros import dds_env
+from uge_mpc_ros.ros.bag import BagRecorder, read_messages
+from uge_mpc_ros.ros.closed_loop import ClosedLoopConfig, run_closed_loop
+from uge_mpc_ros.ros.conversions import command_of_drive, pose_of_odom, scan_of_msg, stamp_ns
+from uge_mpc_ros.ros.replay import replay_bag
+
+pytestmark = pytest.mark.dds
+WORLD = "mpc_4"  # the quickest of the five for UGE-MPC (about 20 s to the goal)
+V_MAX, MAX_STEER, WHEELBASE = 4.0, math.radians(30.0), 0.5
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("closed_loop")
+    cfg = ClosedLoopConfig(world=WORLD, time_limit=75.0, bag=out / "bag", log_dir=out, linger=0.5)
+    result = run_closed_loop(cfg)
+    if not result.success:  # show why, the node logs are the evidence
+        for name, log in result.logs.items():
+            print(f"--- {name}\n{log.read_text()[-3000:]}")
+    return result
+
+
+def test_reaches_the_goal_without_collision_and_exits_cleanly(run):
+    assert run.outcome == "arrived", run.status
+    assert run.exit_codes == {"uge_mpc_node": 0, "fake_lidar_node": 0}
+    assert run.status["min_clearance_m"] > 0.0
+    assert run.status["time_since_motion_s"] < 75.0
+    t = run.timing()
+    assert t["driving_cycles"] > 50 and t["median_ms"] < 100.0
+
+
+def test_cmd_vel_and_drive_are_consistent_finite_and_within_limits(run):
+    twists, drives = [], []
+    for m in read_messages(run.bag, ["/cmd_vel", "/drive"]):
+        (twists if m.topic == "/cmd_vel" else drives).append((m.log_ns, m.msg))
+    assert len(drives) > 50 and abs(len(twists) - len(drives)) <= 2
+    drive_times = np.array([t for t, _ in drives])
+    moving = 0
+    for t, twist in twists:
+        _, drive = drives[int(np.argmin(np.abs(drive_times - t)))]  # the same cycle: sent together
+        v, delta = command_of_drive(drive)
+        assert np.isfinite([twist.linear.x, twist.angular.z, drive.drive.speed, drive.drive.steering_angle]).all()
+        assert 0.0 <= v <= V_MAX + 1e-6 and abs(delta) <= MAX_STEER + 1e-6
+        assert twist.linear.x == pytest.approx(v, abs=1e-6)  # /drive is float32
+        assert twist.angular.z == pytest.approx(v * math.tan(delta) / WHEELBASE, abs=1e-5)
+        moving += v > 0.1
+    assert moving > 30
+    assert command_of_drive(drives[-1][1]).tolist() == [0.0, 0.0]  # at the goal / on shutdown
+
+
+def test_offline_replay_of_the_run_reproduces_its_commands(run):
+    result = replay_bag(run.bag)
+    assert result.mode == "recorded cycles" and len(result.cycles) == len(run.cycles)
+    assert all(np.array_equal(c.command, c.recorded) for c in result.cycles)
+    assert result.summary()["min_clearance_m"] > 0.0
+
+
+def test_dds_replay_publishes_the_recorded_values(run, client, domain_id, tmp_path):
+    played = tmp_path / "played"
+    recorder = BagRecorder(client.node, played)
+    cmd = [sys.executable, "-m", "uge_mpc_ros.cli", "replay", str(run.bag), "--dds", "--start", "4", "--duration", "3",
+           "--wait", "15", "--domain-id", str(domain_id), "--topics", "/odom", "/scan", "/drive"]
+    proc = subprocess.Popen(cmd, env=dds_env.child_env(domain_id), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        client.spin_until(lambda: proc.poll() is not None, 40.0, "the bag player to finish")
+        client.spin_for(0.5)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    output = proc.stdout.read().decode()
+    assert proc.returncode == 0, output
+    recorder.close()
+
+    original = {}
+    for m in read_messages(run.bag, ["/odom", "/scan", "/drive"]):
+        original[(m.topic, stamp_ns(m.msg.header.stamp))] = m.msg
+    got = list(read_messages(played, ["/odom", "/scan", "/drive"]))
+    per_topic = {t: sum(m.topic == t for m in got) for t in ("/odom", "/scan", "/drive")}
+    assert per_topic["/odom"] >= 20 and per_topic["/scan"] >= 20 and per_topic["/drive"] >= 20, (per_topic, output)
+    for m in got:
+        ref = original[(m.topic, stamp_ns(m.msg.header.stamp))]
+        if m.topic == "/odom":
+            assert np.array_equal(pose_of_odom(m.msg), pose_of_odom(ref))
+        elif m.topic == "/scan":
+            assert np.array_equal(scan_of_msg(m.msg).ranges, scan_of_msg(ref).ranges)
+        else:
+            assert np.array_equal(command_of_drive(m.msg), command_of_drive(ref))

@@ -1,0 +1,169 @@
+"""The nodes as separate processes over real DDS: parameter services from another process,
+live command messages, and clean shutdown on SIGINT / SIGTERM."""
+
+import math
+import os
+import signal
+import subprocess
+
+import numpy as np
+import pytest
+from ackermann_msgs.msg import AckermannDriveStamped
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from rcl_interfaces.msg import Parameter as ParameterMsg
+from rcl_interfaces.msg import ParameterType, ParameterValue
+from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
+from rclpy.parameter import parameter_value_to_python
+from ros_helpers import PARAMS_FILE, assert_running
+
+from uge_mpc_ros.ros.conversions import command_of_drive, parse_diagnostics
+from uge_mpc_ros.ros.params import SPECS
+
+pytestmark = pytest.mark.dds
+NODE = "/uge_mpc_node"
+
+
+def start_pair(launch, lidar_params=None, **controller_params):
+    lidar = launch("fake_lidar", world="mpc_4", **(lidar_params or {}))
+    ctrl = launch("controller", params_file=PARAMS_FILE, goal_x=18.0, goal_y=18.0, goal_enabled=True,
+                  **controller_params)
+    return lidar, ctrl
+
+
+class Listener:
+    """Everything the controller publishes, as received."""
+
+    def __init__(self, client):
+        self.drives, self.twists, self.cycles = [], [], []
+        client.node.create_subscription(AckermannDriveStamped, "/drive", self.drives.append, 10)
+        client.node.create_subscription(Twist, "/cmd_vel", self.twists.append, 10)
+        client.node.create_subscription(DiagnosticArray, "/diagnostics",
+                                        lambda m: self.cycles.append(parse_diagnostics(m)), 10)
+
+
+def _value(v) -> ParameterValue:
+    if isinstance(v, bool):
+        return ParameterValue(type=ParameterType.PARAMETER_BOOL, bool_value=v)
+    if isinstance(v, int):
+        return ParameterValue(type=ParameterType.PARAMETER_INTEGER, integer_value=v)
+    if isinstance(v, float):
+        return ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=v)
+    return ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=v)
+
+
+def set_param(client, name, value):
+    srv = client.node.create_client(SetParameters, f"{NODE}/set_parameters")
+    return client.call(srv, SetParameters.Request(parameters=[ParameterMsg(name=name, value=_value(value))])).results[0]
+
+
+def get_param(client, name):
+    srv = client.node.create_client(GetParameters, f"{NODE}/get_parameters")
+    return parameter_value_to_python(client.call(srv, GetParameters.Request(names=[name])).values[0])
+
+
+def test_parameters_list_describe_set_and_refuse_over_services(launch, client):
+    lidar, ctrl = start_pair(launch)
+    seen = Listener(client)
+    srv = client.node.create_client(ListParameters, f"{NODE}/list_parameters")
+    names = set(client.call(srv, ListParameters.Request(), timeout=20.0).result.names)
+    assert {s.name for s in SPECS} <= names
+    srv = client.node.create_client(DescribeParameters, f"{NODE}/describe_parameters")
+    (d,) = client.call(srv, DescribeParameters.Request(names=["vehicle.v_max"])).descriptors
+    assert "speed" in d.description and d.floating_point_range[0].to_value == 20.0
+
+    # Driving at the file's limit (4 m/s) first ...
+    client.spin_until(lambda: any(m.drive.speed > 1.5 for m in seen.drives), 30.0, "a command above 1.5 m/s")
+    assert_running(lidar, ctrl)
+    # ... then a lower limit: accepted, and every command from the next cycle on obeys it.
+    result = set_param(client, "vehicle.v_max", 1.0)
+    assert result.successful, result.reason
+    client.spin_for(0.25)  # the cycle in progress may still use the old limit
+    del seen.drives[:]
+    client.spin_until(lambda: len(seen.drives) >= 15, 10.0, "15 commands")
+    speeds = [m.drive.speed for m in seen.drives]
+    assert max(speeds) <= 1.0 + 1e-6 and max(speeds) > 0.2, speeds
+
+    refused = {
+        "uge.num_particles": (60, "exceeds sample_budget=512"),
+        "method": ("dwa", "choose one of"),
+        "vehicle.v_max": (50.0, "out of range"),
+        "horizon": (2.5, "type"),
+        "vehicle.v_min": (-1.0, "allow_reverse"),
+    }
+    for name, (value, words) in refused.items():
+        result = set_param(client, name, value)
+        assert not result.successful and words in result.reason, (name, result.reason)
+    assert get_param(client, "vehicle.v_max") == 1.0 and get_param(client, "method") == "uge"
+
+    assert set_param(client, "method", "mppi").successful
+    client.spin_until(lambda: any(c and c["method"] == "mppi" and c["status"] == "driving" for c in seen.cycles),
+                      10.0, "an MPPI cycle")
+    mppi = [c for c in seen.cycles if c and c["method"] == "mppi" and c["status"] == "driving"]
+    assert mppi[-1]["rollouts"] == 512  # MPPI fills the budget; UGE's count differs
+    assert all(c["rollouts"] != 512 for c in seen.cycles if c and c["method"] == "uge" and c["status"] == "driving")
+    assert_running(lidar, ctrl)
+
+
+def test_live_commands_agree_and_visualisation_is_published(launch, client):
+    """The plant follows /cmd_vel here (the closed-loop test uses /drive), so the Twist alone
+    must carry the command; with visualisation on, plan, candidates and costmap appear."""
+    from nav_msgs.msg import OccupancyGrid, Odometry, Path
+    from visualization_msgs.msg import MarkerArray
+
+    start_pair(launch, {"command_source": "cmd_vel"}, visualize=True, publish_costmap=True, costmap_every=2)
+    seen = Listener(client)
+    got: dict[str, list] = {"plan": [], "markers": [], "costmap": [], "odom": []}
+    client.node.create_subscription(Path, f"{NODE}/plan", got["plan"].append, 1)
+    client.node.create_subscription(MarkerArray, f"{NODE}/candidates", got["markers"].append, 1)
+    client.node.create_subscription(OccupancyGrid, f"{NODE}/costmap", got["costmap"].append, 1)
+    client.node.create_subscription(Odometry, "/odom", got["odom"].append, 10)
+    client.spin_until(lambda: sum(m.drive.speed > 0.1 for m in seen.drives) >= 20 and len(seen.twists) >= 20
+                      and got["costmap"], 40.0, "20 moving commands, as many twists, and a costmap")
+    # Same QoS, same publisher order per cycle: the k-th of each belong together, except that one
+    # stream may have started a message earlier; align on the best offset.
+    best = min((0, 1, -1), key=lambda off: _mismatch(seen.drives, seen.twists, off))
+    assert _mismatch(seen.drives, seen.twists, best) == 0
+    for drive in seen.drives:
+        v, delta = command_of_drive(drive)
+        assert 0.0 <= v <= 4.0 + 1e-6 and abs(delta) <= math.radians(30) + 1e-6
+    start, last = got["odom"][0].pose.pose.position, got["odom"][-1].pose.pose.position
+    assert math.hypot(last.x - start.x, last.y - start.y) > 1.0  # the plant moved on /cmd_vel alone
+    assert len(got["plan"][-1].poses) == 81  # horizon 80 + the start
+    namespaces = {m.ns for m in got["markers"][-1].markers}
+    assert {"candidates", "plan", "uncertainty"} <= namespaces
+    grid = got["costmap"][-1]
+    assert grid.info.width * grid.info.height == len(grid.data) and 100 in grid.data
+
+
+def _mismatch(drives, twists, offset):
+    bad = 0
+    for k in range(max(0, -offset), min(len(drives), len(twists) - offset)):
+        v, delta = command_of_drive(drives[k])
+        tw = twists[k + offset]
+        ok = (np.isfinite([tw.linear.x, tw.angular.z]).all() and abs(tw.linear.x - v) < 1e-6
+              and abs(tw.angular.z - v * math.tan(delta) / 0.5) < 1e-5)
+        bad += not ok
+    return bad
+
+
+@pytest.mark.parametrize("controller_signal, lidar_signal", [(signal.SIGINT, signal.SIGTERM),
+                                                             (signal.SIGTERM, signal.SIGINT)])
+def test_clean_shutdown(launch, client, controller_signal, lidar_signal):
+    lidar, ctrl = start_pair(launch)
+    seen = Listener(client)
+    client.spin_until(lambda: any(m.drive.speed > 0.1 for m in seen.drives), 40.0, "the vehicle to move")
+    ctrl.send_signal(controller_signal)
+    client.spin_until(lambda: ctrl.poll() is not None, 10.0, "the controller to exit")
+    client.spin_for(0.3)
+    lidar.send_signal(lidar_signal)
+    try:
+        lidar.wait(10.0)
+    except subprocess.TimeoutExpired:
+        pytest.fail("the fake LiDAR did not exit within 10 s")
+    assert (ctrl.returncode, lidar.returncode) == (0, 0), (ctrl.log.read_text(), lidar.log.read_text())
+    assert command_of_drive(seen.drives[-1]).tolist() == [0.0, 0.0]  # its last words
+    for proc in (ctrl, lidar):  # nothing left of either process group
+        with pytest.raises(ProcessLookupError):
+            os.killpg(proc.pid, 0)
+    assert "Traceback" not in ctrl.log.read_text() + lidar.log.read_text()
