@@ -12,6 +12,11 @@ uge_mpc_node:
     stale_timeout: 0.5       # s without odometry or scans -> zero command
     latency_compensation: true
     lidar_offset: 0.25       # m, LiDAR ahead of the rear axle
+    # Collision monitor (not part of the paper's method; 0 turns it off): a command that, held
+    # for 0.3 s, would put the footprint on a mapped obstacle is sent with zero speed. In an
+    # emulation of the DDS timing it turned 4 collisions in 30 runs (mpc_1, mpc_3, mpc_4) into
+    # arrivals; where no way out exists (mpc_2) the vehicle stops instead of hitting the wall.
+    safety_time: 0.3         # s
     uge:
       num_particles: 6
       iterations: 8

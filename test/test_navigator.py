@@ -155,3 +155,22 @@ def test_settings_refuse_a_model_step_longer_than_the_period():
         NavigatorSettings(controller=make_config("uge", dt=0.2))
     with pytest.raises(ValueError, match="needs a"):
         NavigatorSettings(method="mppi")  # with the default UGE config
+
+
+def test_collision_monitor_zeroes_a_command_that_would_hit_a_mapped_obstacle(monkeypatch):
+    for safety_time, expected_speed in ((0.0, 4.0), (0.3, 0.0)):
+        settings = replace(SMALL, navigator=NavigatorConfig(safety_time=safety_time, latency_compensation=False))
+        nav = Navigator(settings)
+        nav.set_goal(np.array([8.0, 0.0]))
+        feed(nav, 0, wall_at=1.2)  # footprint front at +0.65 m: 4 m/s for 0.3 s reaches the wall
+        real_step = nav.controller.step
+
+        def full_speed(state, costmap, goal):
+            plan = real_step(state, costmap, goal)
+            plan.command = np.array([4.0, 0.1])
+            return plan
+
+        monkeypatch.setattr(nav.controller, "step", full_speed)
+        c = nav.cycle(10 * MS)
+        assert c.status == DRIVING and c.command.tolist() == [expected_speed, 0.1]
+        assert nav.safety_stops == (expected_speed == 0.0)

@@ -34,6 +34,9 @@ class NavigatorConfig:
     stale_timeout: float = 0.5  # s without fresh odometry or scans -> zero command
     latency_compensation: bool = True  # predict the pose from the odometry stamp to the cycle time
     lidar_offset: float = 0.25  # m, LiDAR ahead of the rear axle along the heading
+    # Collision monitor: the command, held this long, must keep the footprint off the mapped
+    # obstacles, else the speed is set to zero (the vehicle waits for a better plan). 0 = off.
+    safety_time: float = 0.0
 
     def __post_init__(self) -> None:
         if not (0.1 <= self.control_rate <= 100.0):
@@ -42,6 +45,8 @@ class NavigatorConfig:
             raise ValueError(f"stale_timeout={self.stale_timeout!r} s must be in (0, 10]")
         if not math.isfinite(self.lidar_offset):
             raise ValueError(f"lidar_offset={self.lidar_offset!r} must be finite")
+        if not (0.0 <= self.safety_time <= 5.0):
+            raise ValueError(f"safety_time={self.safety_time!r} s must be in [0, 5]")
 
     @property
     def period(self) -> float:
@@ -125,6 +130,7 @@ class Navigator:
         self.cycles = 0
         self.misses = 0
         self.dropped_scans = 0
+        self.safety_stops = 0
 
     def warm_up(self) -> float:
         """One throw-away cycle on a synthetic scan, so that the first real cycle is not slowed
@@ -212,7 +218,11 @@ class Navigator:
         plan = self.controller.step(pose, costmap, self.goal)
         for _ in range(self.settings.shifts_per_cycle - 1):
             self.controller.shift()
-        return Cycle(now_ns, DRIVING, plan.command, rollouts=plan.rollouts, best_cost=plan.cost,
+        command = plan.command
+        if nav.safety_time > 0 and self._held_collides(pose, self._safe(command), costmap, nav.safety_time):
+            command = np.array([0.0, command[1]])
+            self.safety_stops += 1
+        return Cycle(now_ns, DRIVING, command, rollouts=plan.rollouts, best_cost=plan.cost,
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                      pose=pose, plan=plan, costmap=costmap)
 
@@ -257,6 +267,15 @@ class Navigator:
         for _ in range(steps):
             pose = model.step(pose, self._last_command)
         return pose
+
+    def _held_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap, horizon: float) -> bool:
+        """Would ``command``, held for ``horizon`` s, put the footprint on a mapped obstacle?"""
+        if command[0] == 0.0:
+            return False
+        steps = max(1, math.ceil(horizon / (0.5 * self.settings.controller.dt)))
+        model = BicycleModel(self.settings.vehicle, horizon / steps)
+        states = model.rollout(pose, np.broadcast_to(command, (1, steps, 2)))[0, 1:]
+        return bool(costmap.collides(states).any())
 
     def _safe(self, command: np.ndarray) -> np.ndarray:
         command = np.asarray(command, dtype=float)

@@ -3,23 +3,23 @@ rosbag2_bagfile_information:
   compression_mode: ''
   custom_data: null
   duration:
-    nanoseconds: 11869065971
+    nanoseconds: 12641758890
   files:
   - duration:
-      nanoseconds: 11869065971
-    message_count: 668
+      nanoseconds: 12641758890
+    message_count: 696
     path: mpc_1_mppi_10s.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797192847448175848
-  message_count: 668
+      nanoseconds_since_epoch: 1797194663563432545
+  message_count: 696
   relative_file_paths:
   - mpc_1_mppi_10s.mcap
   ros_distro: rosbags
   starting_time:
-    nanoseconds_since_epoch: 1797192847448175848
+    nanoseconds_since_epoch: 1797194663563432545
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 115
+  - message_count: 124
     topic_metadata:
       name: /scan
       offered_qos_profiles: []
@@ -27,7 +27,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/LaserScan
       type_description_hash: 
         RIHS01_64c191398013af96509d518dac71d5164f9382553fce5c1f8cca5be7924bd828
-  - message_count: 115
+  - message_count: 124
     topic_metadata:
       name: /odom
       offered_qos_profiles: []
@@ -43,7 +43,7 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/Twist
       type_description_hash: 
         RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a
-  - message_count: 106
+  - message_count: 107
     topic_metadata:
       name: /drive
       offered_qos_profiles: []
@@ -75,7 +75,7 @@ rosbag2_bagfile_information:
       type: std_msgs/msg/String
       type_description_hash: 
         RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18
-  - message_count: 116
+  - message_count: 125
     topic_metadata:
       name: /fake_lidar_node/status
       offered_qos_profiles: []

@@ -3,23 +3,23 @@ rosbag2_bagfile_information:
   compression_mode: ''
   custom_data: null
   duration:
-    nanoseconds: 17844796477
+    nanoseconds: 17347507619
   files:
   - duration:
-      nanoseconds: 17844796477
-    message_count: 991
+      nanoseconds: 17347507619
+    message_count: 931
     path: mpc_3_uge_noisy_sqlite3.db3
     starting_time:
-      nanoseconds_since_epoch: 1797192827466719437
-  message_count: 991
+      nanoseconds_since_epoch: 1797194641915816998
+  message_count: 931
   relative_file_paths:
   - mpc_3_uge_noisy_sqlite3.db3
   ros_distro: rosbags
   starting_time:
-    nanoseconds_since_epoch: 1797192827466719437
+    nanoseconds_since_epoch: 1797194641915816998
   storage_identifier: sqlite3
   topics_with_message_count:
-  - message_count: 157
+  - message_count: 171
     topic_metadata:
       name: /scan
       offered_qos_profiles: []
@@ -27,7 +27,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/LaserScan
       type_description_hash: 
         RIHS01_64c191398013af96509d518dac71d5164f9382553fce5c1f8cca5be7924bd828
-  - message_count: 157
+  - message_count: 171
     topic_metadata:
       name: /odom
       offered_qos_profiles: []
@@ -35,7 +35,7 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       type_description_hash: 
         RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-  - message_count: 172
+  - message_count: 138
     topic_metadata:
       name: /cmd_vel
       offered_qos_profiles: []
@@ -43,7 +43,7 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/Twist
       type_description_hash: 
         RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a
-  - message_count: 172
+  - message_count: 138
     topic_metadata:
       name: /drive
       offered_qos_profiles: []
@@ -51,7 +51,7 @@ rosbag2_bagfile_information:
       type: ackermann_msgs/msg/AckermannDriveStamped
       type_description_hash: 
         RIHS01_48ca7612a08d3bb72744fd98b71b7cf2ea24c6ad50fa4e1aa0bbad963c90d8cf
-  - message_count: 171
+  - message_count: 137
     topic_metadata:
       name: /diagnostics
       offered_qos_profiles: []
@@ -75,7 +75,7 @@ rosbag2_bagfile_information:
       type: std_msgs/msg/String
       type_description_hash: 
         RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18
-  - message_count: 159
+  - message_count: 173
     topic_metadata:
       name: /fake_lidar_node/status
       offered_qos_profiles: []

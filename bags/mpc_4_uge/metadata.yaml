@@ -3,23 +3,23 @@ rosbag2_bagfile_information:
   compression_mode: ''
   custom_data: null
   duration:
-    nanoseconds: 23479664078
+    nanoseconds: 17949980097
   files:
   - duration:
-      nanoseconds: 23479664078
-    message_count: 1311
+      nanoseconds: 17949980097
+    message_count: 964
     path: mpc_4_uge.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797192801661295353
-  message_count: 1311
+      nanoseconds_since_epoch: 1797194619928547398
+  message_count: 964
   relative_file_paths:
   - mpc_4_uge.mcap
   ros_distro: rosbags
   starting_time:
-    nanoseconds_since_epoch: 1797192801661295353
+    nanoseconds_since_epoch: 1797194619928547398
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 231
+  - message_count: 177
     topic_metadata:
       name: /scan
       offered_qos_profiles: []
@@ -27,7 +27,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/LaserScan
       type_description_hash: 
         RIHS01_64c191398013af96509d518dac71d5164f9382553fce5c1f8cca5be7924bd828
-  - message_count: 231
+  - message_count: 177
     topic_metadata:
       name: /odom
       offered_qos_profiles: []
@@ -35,7 +35,7 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       type_description_hash: 
         RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-  - message_count: 205
+  - message_count: 143
     topic_metadata:
       name: /cmd_vel
       offered_qos_profiles: []
@@ -43,7 +43,7 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/Twist
       type_description_hash: 
         RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a
-  - message_count: 205
+  - message_count: 143
     topic_metadata:
       name: /drive
       offered_qos_profiles: []
@@ -51,7 +51,7 @@ rosbag2_bagfile_information:
       type: ackermann_msgs/msg/AckermannDriveStamped
       type_description_hash: 
         RIHS01_48ca7612a08d3bb72744fd98b71b7cf2ea24c6ad50fa4e1aa0bbad963c90d8cf
-  - message_count: 204
+  - message_count: 142
     topic_metadata:
       name: /diagnostics
       offered_qos_profiles: []
@@ -75,7 +75,7 @@ rosbag2_bagfile_information:
       type: std_msgs/msg/String
       type_description_hash: 
         RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18
-  - message_count: 232
+  - message_count: 179
     topic_metadata:
       name: /fake_lidar_node/status
       offered_qos_profiles: []

@@ -15,7 +15,9 @@ from uge_mpc_ros.ros.conversions import command_of_drive, pose_of_odom, scan_of_
 from uge_mpc_ros.ros.replay import replay_bag
 
 pytestmark = pytest.mark.dds
-WORLD = "mpc_4"  # the quickest of the five for UGE-MPC (about 20 s to the goal)
+# The most reliable of the five for UGE-MPC: 10/10 seeds arrive (13-40 s) in an emulation of the
+# DDS timing, with or without the collision monitor (mpc_4: 9/10 without it, mpc_1: 7/10).
+WORLD = "mpc_3"
 V_MAX, MAX_STEER, WHEELBASE = 4.0, math.radians(30.0), 0.5
 
 

@@ -5,6 +5,7 @@ import math
 import os
 import signal
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -17,6 +18,7 @@ from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters
 from rclpy.parameter import parameter_value_to_python
 from ros_helpers import PARAMS_FILE, assert_running
 
+from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.conversions import command_of_drive, parse_diagnostics
 from uge_mpc_ros.ros.params import SPECS
 
@@ -62,7 +64,7 @@ def get_param(client, name):
     return parameter_value_to_python(client.call(srv, GetParameters.Request(names=[name])).values[0])
 
 
-def test_parameters_list_describe_set_and_refuse_over_services(launch, client):
+def test_parameters_list_describe_set_and_refuse_over_services(launch, client, domain_id):
     lidar, ctrl = start_pair(launch)
     seen = Listener(client)
     srv = client.node.create_client(ListParameters, f"{NODE}/list_parameters")
@@ -95,6 +97,11 @@ def test_parameters_list_describe_set_and_refuse_over_services(launch, client):
         result = set_param(client, name, value)
         assert not result.successful and words in result.reason, (name, result.reason)
     assert get_param(client, "vehicle.v_max") == 1.0 and get_param(client, "method") == "uge"
+    # The same through the command line that stands in for `ros2 param set` here.
+    cli = subprocess.run([sys.executable, "-m", "uge_mpc_ros.cli", "param", "set", NODE, "uge.mppi_samples", "600",
+                          "--domain-id", str(domain_id)], env=dds_env.child_env(domain_id), capture_output=True,
+                         text=True, timeout=60)
+    assert cli.returncode == 1 and "exceeds sample_budget=512" in cli.stdout, cli.stdout + cli.stderr
 
     assert set_param(client, "method", "mppi").successful
     client.spin_until(lambda: any(c and c["method"] == "mppi" and c["status"] == "driving" for c in seen.cycles),
@@ -127,8 +134,8 @@ def test_live_commands_agree_and_visualisation_is_published(launch, client):
     for drive in seen.drives:
         v, delta = command_of_drive(drive)
         assert 0.0 <= v <= 4.0 + 1e-6 and abs(delta) <= math.radians(30) + 1e-6
-    start, last = got["odom"][0].pose.pose.position, got["odom"][-1].pose.pose.position
-    assert math.hypot(last.x - start.x, last.y - start.y) > 1.0  # the plant moved on /cmd_vel alone
+    last = got["odom"][-1].pose.pose.position
+    assert math.hypot(last.x - 2.0, last.y - 2.0) > 1.0  # moved from mpc_4's start, on /cmd_vel alone
     assert len(got["plan"][-1].poses) == 81  # horizon 80 + the start
     namespaces = {m.ns for m in got["markers"][-1].markers}
     assert {"candidates", "plan", "uncertainty"} <= namespaces
@@ -167,3 +174,15 @@ def test_clean_shutdown(launch, client, controller_signal, lidar_signal):
         with pytest.raises(ProcessLookupError):
             os.killpg(proc.pid, 0)
     assert "Traceback" not in ctrl.log.read_text() + lidar.log.read_text()
+
+
+@pytest.mark.parametrize("which, params, words", [
+    ("controller", {"vehicle.v_min": -1.0}, "allow_reverse"),
+    ("controller", {"uge.num_particles": 60}, "exceeds sample_budget=512"),
+    ("fake_lidar", {"world": "no_such_world"}, "no_such_world"),
+])
+def test_invalid_startup_parameters_exit_2_with_the_reason(launch, which, params, words):
+    proc = launch(which, **params)
+    assert proc.wait(30.0) == 2
+    log = proc.log.read_text()
+    assert "cannot start" in log and words in log and "Traceback" not in log, log

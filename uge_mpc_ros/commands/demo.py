@@ -83,7 +83,8 @@ def report(result) -> dict:
         f"{status.get('min_clearance_m')} m",
         f"cycles: {t['cycles']} ({t['driving_cycles']} driving); compute median {t['median_ms']:.1f} ms, "
         f"p99 {t['p99_ms']:.1f} ms, max {t['max_ms']:.1f} ms",
-        f"deadline misses: {t['deadline_misses']}, late cycles: {t['late_cycles']}",
+        f"deadline misses: {t['deadline_misses']}, late cycles: {t['late_cycles']}, "
+        f"collision-monitor stops: {t['safety_stops']}",
         "exit codes: " + ", ".join(f"{k} {v}" for k, v in result.exit_codes.items()),
     ]
     if result.bag is not None:

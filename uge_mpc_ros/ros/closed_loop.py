@@ -157,6 +157,7 @@ class ClosedLoopResult:
             "max_ms": float(ms.max()) if ms.size else math.nan,
             "deadline_misses": int(last.get("deadline_misses", 0)),
             "late_cycles": int(last.get("late_cycles", 0)),
+            "safety_stops": int(last.get("safety_stops", 0)),
         }
 
 

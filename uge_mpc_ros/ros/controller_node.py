@@ -137,7 +137,7 @@ class ControllerNode(Node):
         self._publish_command(cycle.command, now)
         if self.values["diagnostics"]:
             totals = {"cycles": self.navigator.cycles, "deadline_misses": self.navigator.misses,
-                      "late_cycles": self.late_cycles}
+                      "late_cycles": self.late_cycles, "safety_stops": self.navigator.safety_stops}
             self.diag_pub.publish(cv.diagnostics_msg(cycle, self.navigator.settings.method, totals, NAME))
         self._publish_visualisation(cycle)
         if cycle.deadline_miss:
@@ -178,7 +178,7 @@ class ControllerNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node(ControllerNode, args)
+    return run_node(ControllerNode, NAME, args)
 
 
 if __name__ == "__main__":

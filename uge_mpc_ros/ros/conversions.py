@@ -227,7 +227,7 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
 
 
 _INT_KEYS = {"rollouts", "deadline_miss", "odom_stamp_ns", "scan_stamp_ns", "scans_fused", "cycles",
-             "deadline_misses", "late_cycles", "nonfinite_commands"}
+             "deadline_misses", "late_cycles", "safety_stops"}
 
 
 def parse_diagnostics(msg: Any) -> dict[str, Any] | None:

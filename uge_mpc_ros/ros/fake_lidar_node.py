@@ -198,7 +198,7 @@ def _path_reaches(xy: np.ndarray, goal: np.ndarray, radius: float) -> bool:
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node(FakeLidarNode, args)
+    return run_node(FakeLidarNode, NAME, args)
 
 
 if __name__ == "__main__":

@@ -99,6 +99,8 @@ _NAVIGATOR = {
     "stale_timeout": ("odometry or scans older than this (s) give a zero command", 0.01, 10.0),
     "latency_compensation": ("predict the pose from the odometry stamp to the cycle time", None, None),
     "lidar_offset": ("LiDAR ahead of the rear axle (m)", -10.0, 10.0),
+    "safety_time": ("collision monitor: zero speed if the command held this long (s) hits a mapped "
+                    "obstacle; 0 = off", 0.0, 5.0),
 }
 # Parameters of the node itself (not part of the navigator settings).
 NODE_PARAMS = (

@@ -140,14 +140,16 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
 
     use_recorded = bool(data.cycles) and rate is None
     if use_recorded:
-        schedule = [(r["stamp_ns"], r["odom_stamp_ns"], r["scan_stamp_ns"]) for r in data.cycles]
+        # The scans a cycle fused are the newest ``scans_fused`` up to its scan stamp: older ones
+        # in the bag arrived before the node had subscribed and never reached its map.
+        schedule = [(r["stamp_ns"], r["odom_stamp_ns"], r["scan_stamp_ns"], r["scans_fused"]) for r in data.cycles]
         mode = "recorded cycles"
     else:
         values = values_at(data.odom[0][0])
         hz = rate or float(values.get("control_rate", 10.0))
         step = int(round(1e9 / hz))
         end = max(data.odom[-1][0], data.scans[-1][0])
-        schedule = [(t, t, t) for t in range(data.odom[0][0], end + 1, step)]
+        schedule = [(t, t, t, None) for t in range(data.odom[0][0], end + 1, step)]
         mode = f"grid at {hz:g} Hz"
     schedule = schedule[:max_cycles]
     if not schedule:
@@ -164,7 +166,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     oi = si = 0
     cycles: list[ReplayCycle] = []
     plans: list[np.ndarray] = []
-    for k, (stamp, odom_until, scan_until) in enumerate(schedule):
+    for k, (stamp, odom_until, scan_until, fused) in enumerate(schedule):
         values = values_at(stamp)
         if values != applied:
             nav.reconfigure(settings_from_values(values))
@@ -177,9 +179,11 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         while oi < len(data.odom) and data.odom[oi][0] <= odom_until:
             nav.on_odom(*data.odom[oi])
             oi += 1
+        first = si
         while si < len(data.scans) and data.scans[si][0] <= scan_until:
-            nav.on_scan(*data.scans[si])
             si += 1
+        for scan in data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]:
+            nav.on_scan(*scan)
         c = nav.cycle(stamp)
         rec_cmd, rec_status = recorded[k] if use_recorded else _nearest_drive(data.drives, stamp, step)
         cycles.append(ReplayCycle(stamp, c.status, c.command, rec_cmd, c.compute_s, c.deadline_miss, c.clearance,

@@ -28,7 +28,7 @@ def _interrupt(signum, frame) -> None:  # noqa: ARG001 - signal handler signatur
     raise KeyboardInterrupt
 
 
-def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
+def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = None) -> int:
     args = sys.argv if args is None else args
     signal.signal(signal.SIGINT, _interrupt)
     signal.signal(signal.SIGTERM, _interrupt)
@@ -44,7 +44,7 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except StartupError as exc:
-        print(f"[{getattr(node, 'name', 'node')}] cannot start: {exc}", file=sys.stderr)
+        print(f"[{name}] cannot start: {exc}", file=sys.stderr)
         code = 2
     finally:
         # A second signal during clean-up must not turn the exit into a traceback.
