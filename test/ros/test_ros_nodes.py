@@ -186,3 +186,18 @@ def test_invalid_startup_parameters_exit_2_with_the_reason(launch, which, params
     assert proc.wait(30.0) == 2
     log = proc.log.read_text()
     assert "cannot start" in log and words in log and "Traceback" not in log, log
+
+
+def test_lost_sensors_stop_the_vehicle(launch, client):
+    """The fake LiDAR dies mid-run: within stale_timeout the controller commands standstill."""
+    lidar, ctrl = start_pair(launch)
+    seen = Listener(client)
+    client.spin_until(lambda: any(m.drive.speed > 0.1 for m in seen.drives), 40.0, "the vehicle to move")
+    lidar.send_signal(signal.SIGTERM)
+    assert lidar.wait(10.0) == 0, lidar.log.read_text()
+    client.spin_for(0.8)  # stale_timeout 0.5 s + a cycle
+    del seen.drives[:], seen.cycles[:]
+    client.spin_until(lambda: len(seen.drives) >= 5 and len(seen.cycles) >= 5, 5.0, "five more cycles")
+    assert all(command_of_drive(m).tolist() == [0.0, 0.0] for m in seen.drives), [command_of_drive(m) for m in seen.drives]
+    assert {c["status"] for c in seen.cycles} == {"stale_odom"}, seen.cycles
+    assert_running(ctrl)
