@@ -168,7 +168,9 @@ def test_clean_shutdown(launch, client, controller_signal, lidar_signal):
         lidar.wait(10.0)
     except subprocess.TimeoutExpired:
         pytest.fail("the fake LiDAR did not exit within 10 s")
-    assert (ctrl.returncode, lidar.returncode) == (0, 0), (ctrl.log.read_text(), lidar.log.read_text())
+    if (ctrl.returncode, lidar.returncode) != (0, 0):
+        pytest.fail(f"exit codes {ctrl.returncode}, {lidar.returncode}\n--- controller\n{ctrl.log.read_text()}"
+                    f"\n--- fake LiDAR\n{lidar.log.read_text()}")
     assert command_of_drive(seen.drives[-1]).tolist() == [0.0, 0.0]  # its last words
     for proc in (ctrl, lidar):  # nothing left of either process group
         with pytest.raises(ProcessLookupError):

@@ -125,26 +125,21 @@ def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figure
         *[f"| {m} | {a:.3f} | {b:.3f} |" for m, (a, b) in compute.items()],
         "",
     ]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = [out_dir / "table.md"]
-    written[0].write_text("\n".join(text), encoding="utf-8")
-    if figures:
+    from .runner import write_report
+
+    def draw(folder: Path) -> list[Path]:
         from .figures import failure_pictures, mpc_bars, mpc_trajectories
 
-        written += mpc_trajectories(trials, methods, out_dir)
-        written.append(mpc_bars(summary, methods, out_dir))
-        written += failure_pictures(trials, methods, out_dir, "mpc")
-    return written
+        return (mpc_trajectories(trials, methods, folder) + [mpc_bars(summary, methods, folder)]
+                + failure_pictures(trials, methods, folder, "mpc"))
+
+    return write_report(out_dir, text, draw if figures else None)
 
 
 def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = False, figures: bool = True,
          run_meta: dict | None = None) -> dict:
-    from .runner import run_trials
+    from .runner import run_and_report
 
     meta = {**config.meta(), **(run_meta or {})}
-    data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
-                      desc="bench mpc", compare_meta=("budget", "time_limit", "overrides"))
-    for path in report(data, out_dir, config.methods, figures):
-        print(f"wrote {path}")
-    return data
+    return run_and_report(specs(config), run_trial, out_dir, KEY_FIELDS, meta, report, config.methods, jobs, resume,
+                          figures, desc="bench mpc", compare_meta=("budget", "time_limit", "overrides"))

@@ -144,3 +144,23 @@ def run_trials(
         data["meta"]["finished"] = time.strftime("%Y-%m-%d %H:%M:%S")
         save_results(path, data)
     return data
+
+
+def write_report(out_dir: Path, lines: list[str], figures: Callable[[Path], list[Path]] | None) -> list[Path]:
+    """table.md from ``lines``, then the figures (``figures(out_dir)`` returns their paths)."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    table = out_dir / "table.md"
+    table.write_text("\n".join(lines), encoding="utf-8")
+    return [table] + (figures(out_dir) if figures else [])
+
+
+def run_and_report(specs: list[dict], run_trial: Callable[[dict], dict], out_dir: Path, key_fields: Sequence[str],
+                   meta: dict, report: Callable[..., list[Path]], methods: Sequence[str], jobs: int, resume: bool,
+                   figures: bool, desc: str, compare_meta: Sequence[str]) -> dict:
+    """The shared body of ``bench to`` and ``bench mpc``: run (or resume) every trial, then report."""
+    data = run_trials(specs, run_trial, out_dir, key_fields, meta, jobs=jobs, resume=resume,
+                      desc=desc, compare_meta=tuple(compare_meta))
+    for path in report(data, out_dir, methods, figures):
+        print(f"wrote {path}")
+    return data

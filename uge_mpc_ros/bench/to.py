@@ -154,26 +154,21 @@ def report(data: dict, out_dir: Path, methods: tuple[str, ...] = METHODS, figure
         to_iterations_table(summary, methods),
         "",
     ]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = [out_dir / "table.md"]
-    written[0].write_text("\n".join(text), encoding="utf-8")
-    if figures:
+    from .runner import write_report
+
+    def draw(folder: Path) -> list[Path]:
         from .figures import failure_pictures, to_bars, to_trajectories
 
-        written += to_trajectories(trials, methods, out_dir)
-        written.append(to_bars(summary, methods, out_dir))
-        written += failure_pictures(trials, methods, out_dir, "to")
-    return written
+        return (to_trajectories(trials, methods, folder) + [to_bars(summary, methods, folder)]
+                + failure_pictures(trials, methods, folder, "to"))
+
+    return write_report(out_dir, text, draw if figures else None)
 
 
 def main(config: ToBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = False, figures: bool = True,
          run_meta: dict | None = None) -> dict:
-    from .runner import run_trials
+    from .runner import run_and_report
 
     meta = {**config.meta(), **(run_meta or {})}
-    data = run_trials(specs(config), run_trial, out_dir, KEY_FIELDS, meta, jobs=jobs, resume=resume,
-                      desc="bench to", compare_meta=("budget", "max_iters", "overrides"))
-    for path in report(data, out_dir, config.methods, figures):
-        print(f"wrote {path}")
-    return data
+    return run_and_report(specs(config), run_trial, out_dir, KEY_FIELDS, meta, report, config.methods, jobs, resume,
+                          figures, desc="bench to", compare_meta=("budget", "max_iters", "overrides"))
