@@ -23,9 +23,20 @@ from .dynamics import BicycleModel, VehicleConfig
 from .local_map import LocalMapConfig, RollingCostmap
 
 # Cycle status values (published in diagnostics; replay compares them).
-DRIVING, REACHED, NO_GOAL, WAITING, STALE_ODOM, STALE_SCAN = (
-    "driving", "reached", "no_goal", "waiting", "stale_odom", "stale_scan")
+DRIVING, REACHED, NO_GOAL, WAITING, STALE_ODOM, STALE_SCAN, NO_SOLUTION = (
+    "driving", "reached", "no_goal", "waiting", "stale_odom", "stale_scan", "no_solution")
+# Goal checks (reported with every driving cycle).
+GOAL_OK, GOAL_OUTSIDE, GOAL_IN_OBSTACLE = "ok", "outside_window", "in_obstacle"
 _ODOM_HISTORY = 64  # odometry kept to look up the pose of each scan (6 s at 10 Hz)
+# Input sanity limits. Stamps from further ahead than the skew would keep stale data "fresh";
+# an odometry step longer than v_max * dt plus the margin is a jump (reset, bad fix), and it
+# is only believed after _JUMP_CONFIRM consistent messages (then the map is rebuilt).
+_MAX_CLOCK_SKEW_NS = 200_000_000
+_JUMP_MARGIN_M = 1.0
+_JUMP_CONFIRM = 3
+_MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
+_MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
+_NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than drive into it
 
 
 @dataclass(frozen=True)
@@ -88,6 +99,7 @@ class Scan:
     angle_increment: float
     range_min: float
     range_max: float
+    angle_max: float = math.nan  # when known, the beam count must agree with the angles
 
 
 @dataclass
@@ -109,6 +121,8 @@ class Cycle:
     pose: np.ndarray | None = None  # the state the controller planned from
     plan: Plan | None = None
     costmap: Costmap | None = None
+    goal_status: str = ""  # GOAL_* while driving
+    faults: list[str] = field(default_factory=list)  # inputs refused (or cleaned) since the last cycle
 
 
 class Navigator:
@@ -129,8 +143,15 @@ class Navigator:
         self._last_command = np.zeros(2)
         self.cycles = 0
         self.misses = 0
-        self.dropped_scans = 0
+        self.dropped_scans = 0  # refused scans (header, stamp, no pose)
+        self.empty_scans = 0  # fused but without a single valid beam: do not count as fresh
+        self.invalid_beams = 0  # NaN / negative / zero / below range_min values ignored
+        self.odom_refused = 0
+        self.no_solution = 0
         self.safety_stops = 0
+        self.odom_frame = ""  # the first frame seen; odometry in another frame is refused
+        self._jump: list[tuple[int, np.ndarray]] = []  # odometry after a jump, awaiting confirmation
+        self._faults: list[str] = []
 
     def warm_up(self) -> float:
         """One throw-away cycle on a synthetic scan, so that the first real cycle is not slowed
@@ -160,16 +181,50 @@ class Navigator:
         self.reached = False
         self.controller.reset()
 
-    def on_odom(self, stamp_ns: int, pose: np.ndarray) -> None:
-        pose = np.asarray(pose, dtype=float)
+    def on_odom(self, stamp_ns: int, pose: np.ndarray, frame: str = "") -> str | None:
+        """Take one odometry message; returns why it was refused (None: accepted). A refused
+        message is simply not used: staleness then stops the vehicle."""
+        reason = self._odom_problem(int(stamp_ns), np.asarray(pose, dtype=float), frame)
+        if reason is not None:
+            self.odom_refused += 1
+            self._faults.append(reason)
+        return reason
+
+    def _odom_problem(self, stamp_ns: int, pose: np.ndarray, frame: str) -> str | None:
         if pose.shape != (3,) or not np.isfinite(pose).all():
-            return  # a broken message is ignored; staleness then stops the vehicle
+            return f"odom refused: non-finite pose {np.round(pose, 3).tolist()}"
+        if frame and self.odom_frame and frame != self.odom_frame:
+            return f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}"
         if self._odom_stamps and stamp_ns < self._odom_stamps[-1]:
-            return  # out of order: keep the history sorted
+            return "odom refused: stamp older than the previous odometry (out of order)"
+        if self._odom_stamps and self._is_jump(self._odom_stamps[-1], self._odom_poses[-1], stamp_ns, pose):
+            step = float(np.hypot(*(pose[:2] - self._odom_poses[-1][:2])))
+            if self._jump and not self._is_jump(*self._jump[-1], stamp_ns, pose):
+                self._jump.append((stamp_ns, pose))
+            else:
+                self._jump = [(stamp_ns, pose)]
+            if len(self._jump) < _JUMP_CONFIRM:
+                return f"odom refused: jump of {step:.2f} m in {(stamp_ns - self._odom_stamps[-1]) * 1e-9:.3f} s"
+            self._restart_track()  # the jump is confirmed: a new track, the old map is void
+            self._faults.append(f"odom jump of {step:.2f} m confirmed: local map cleared")
+        self._jump = []
+        self.odom_frame = self.odom_frame or frame
         self._odom_stamps.append(int(stamp_ns))
         self._odom_poses.append(pose)
         if len(self._odom_stamps) > _ODOM_HISTORY:
             del self._odom_stamps[0], self._odom_poses[0]
+        return None
+
+    def _is_jump(self, t0: int, p0: np.ndarray, t1: int, p1: np.ndarray) -> bool:
+        reach = self.settings.vehicle.v_max * max(t1 - t0, 0) * 1e-9 + _JUMP_MARGIN_M
+        return float(np.hypot(*(p1[:2] - p0[:2]))) > reach
+
+    def _restart_track(self) -> None:
+        self._odom_stamps, self._odom_poses = [], []
+        self._scans = [s for s in self._scans if s[0] >= self._jump[0][0]]
+        self.map.clear()
+        self.controller.reset()
+        self._last_pose = None
 
     def on_scan(self, stamp_ns: int, scan: Scan) -> None:
         """Queue a scan; it is fused at the next cycle with the odometry of its stamp."""
@@ -179,8 +234,9 @@ class Navigator:
     def cycle(self, now_ns: int) -> Cycle:
         start = time.perf_counter()
         self._apply_pending()
-        fused = self._fuse_scans()
+        fused = self._fuse_scans(int(now_ns))
         out = self._decide(int(now_ns))
+        out.faults, self._faults = self._faults, []
         out.scans_fused = fused
         out.scan_stamp_ns = self.last_scan_ns
         out.command = self._safe(out.command)
@@ -195,6 +251,11 @@ class Navigator:
         zero = np.zeros(2)
         nav = self.settings.navigator
         timeout_ns = int(nav.stale_timeout * 1e9)
+        while self._odom_stamps and self._odom_stamps[-1] > now_ns + _MAX_CLOCK_SKEW_NS:
+            # checked here, where the time is known: it must not keep the odometry "fresh"
+            self._faults.append(f"odom dropped: stamp {(self._odom_stamps[-1] - now_ns) * 1e-9:.3f} s in the future")
+            self.odom_refused += 1
+            del self._odom_stamps[-1], self._odom_poses[-1]
         if not self._odom_stamps or self.last_scan_ns < 0:
             return Cycle(now_ns, WAITING, zero)
         odom_ns, odom_pose = self._odom_stamps[-1], self._odom_poses[-1]
@@ -215,37 +276,99 @@ class Navigator:
         pose = odom_pose
         if nav.latency_compensation:
             pose = self._predict(odom_pose, (now_ns - odom_ns) * 1e-9)
+        goal_status = self._goal_status(costmap)
         plan = self.controller.step(pose, costmap, self.goal)
         for _ in range(self.settings.shifts_per_cycle - 1):
             self.controller.shift()
         command = plan.command
+        reason = self._no_solution(plan, costmap)
+        if reason is not None:
+            self.no_solution += 1
+            self._faults.append(reason)
+            return Cycle(now_ns, NO_SOLUTION, zero, rollouts=plan.rollouts, best_cost=plan.cost,
+                         goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
+                         pose=pose, plan=plan, costmap=costmap, goal_status=goal_status)
         if nav.safety_time > 0 and self._held_collides(pose, self._safe(command), costmap, nav.safety_time):
             command = np.array([0.0, command[1]])
             self.safety_stops += 1
         return Cycle(now_ns, DRIVING, command, rollouts=plan.rollouts, best_cost=plan.cost,
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
-                     pose=pose, plan=plan, costmap=costmap)
+                     pose=pose, plan=plan, costmap=costmap, goal_status=goal_status)
+
+    def _goal_status(self, costmap: Costmap) -> str:
+        x0, x1, y0, y1 = costmap.extent
+        if not (x0 <= self.goal[0] < x1 and y0 <= self.goal[1] < y1):
+            return GOAL_OUTSIDE  # unknown there: the controller heads for it through what is mapped
+        return GOAL_IN_OBSTACLE if costmap.point_cost(self.goal[0], self.goal[1]) >= 1.0 else GOAL_OK
+
+    def _no_solution(self, plan: Plan, costmap: Costmap) -> str | None:
+        """Why the plan must not be driven (None: it may)."""
+        command = np.asarray(plan.command, dtype=float)
+        if command.shape != (2,) or not np.isfinite(command).all():
+            return f"no solution: non-finite command {command.tolist()}"
+        if not math.isfinite(plan.cost):
+            return f"no solution: non-finite plan cost {plan.cost!r}"
+        if plan.collided:
+            steps = max(1, math.ceil(_NO_SOLUTION_HORIZON_S / self.settings.controller.dt))
+            hits = costmap.collides(plan.states[1:steps + 1])
+            if hits.any():
+                return (f"no solution: the best plan collides {(int(np.argmax(hits)) + 1) * self.settings.controller.dt:.2f}"
+                        f" s ahead (cost {plan.cost:.4g})")
+        return None
 
     # -- helpers ----------------------------------------------------------------------------------
-    def _fuse_scans(self) -> int:
-        """Fuse queued scans in stamp order, each at the newest odometry not after its stamp."""
+    def _fuse_scans(self, now_ns: int) -> int:
+        """Fuse queued scans in stamp order, each at the newest odometry not after its stamp.
+        A refused scan is counted and named in the cycle's faults; staleness guards the rest."""
         fused = 0
         offset = self.settings.navigator.lidar_offset
+        if len(self._scans) > _MAX_SCANS_PER_CYCLE:  # keep the newest arrivals
+            skipped = len(self._scans) - _MAX_SCANS_PER_CYCLE
+            self.dropped_scans += skipped
+            self._faults.append(f"{skipped} scans skipped: more than {_MAX_SCANS_PER_CYCLE} arrived in one cycle")
+            del self._scans[:skipped]
         for stamp, scan in sorted(self._scans, key=lambda s: s[0]):
-            pose = self._pose_at(stamp)
-            if pose is None:
+            reason = self._scan_problem(stamp, scan, now_ns)
+            pose = self._pose_at(stamp) if reason is None else None
+            if reason is None and pose is None:
+                reason = "scan refused: no odometry at its stamp"
+            if reason is None:
+                try:
+                    stats = self.map.update(pose, scan.ranges, scan.angle_min, scan.angle_increment,
+                                            scan.range_min, scan.range_max, offset)
+                except ValueError as exc:  # malformed header
+                    reason = f"scan refused: {exc}"
+            if reason is not None:
                 self.dropped_scans += 1
+                self._faults.append(reason)
                 continue
-            try:
-                self.map.update(pose, scan.ranges, scan.angle_min, scan.angle_increment,
-                                scan.range_min, scan.range_max, offset)
-            except ValueError:  # malformed scan header: drop it, staleness guards the rest
-                self.dropped_scans += 1
+            self.invalid_beams += stats.invalid
+            if stats.hits + stats.no_return == 0:  # nothing learnt: must not keep the scan "fresh"
+                self.empty_scans += 1
+                self._faults.append(f"scan without a valid beam ({stats.beams} beams)")
                 continue
-            self.last_scan_ns = max(self.last_scan_ns, stamp)
+            self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
         self._scans.clear()
         return fused
+
+    def _scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:
+        n = np.asarray(scan.ranges).size
+        if n == 0:
+            return "scan refused: empty ranges"
+        if n > _MAX_BEAMS:
+            return f"scan refused: {n} beams (more than {_MAX_BEAMS})"
+        if not (math.isfinite(scan.angle_increment) and scan.angle_increment > 0):
+            return f"scan refused: angle_increment={scan.angle_increment!r} must be > 0"
+        if math.isfinite(scan.angle_max) and math.isfinite(scan.angle_min):
+            expected = round((scan.angle_max - scan.angle_min) / scan.angle_increment) + 1
+            if abs(n - expected) > 1:  # drivers differ by one on whether angle_max is included
+                return f"scan refused: {n} ranges but the angles give {expected} beams"
+        if stamp > now_ns + _MAX_CLOCK_SKEW_NS:
+            return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
+        if now_ns - stamp > int(self.settings.navigator.stale_timeout * 1e9):
+            return f"scan refused: {(now_ns - stamp) * 1e-9:.3f} s old (stale_timeout {self.settings.navigator.stale_timeout} s)"
+        return None
 
     def _pose_at(self, stamp_ns: int) -> np.ndarray | None:
         if not self._odom_stamps:

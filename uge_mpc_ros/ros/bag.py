@@ -9,12 +9,15 @@ time of a message is the recorder's clock at reception, as with ``ros2 bag recor
 from __future__ import annotations
 
 import importlib
+import sqlite3
+import struct
 import time
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Iterable, Iterator, NamedTuple
 
-from rosbags.rosbag2 import Reader, StoragePlugin, Writer
+from rosbags.rosbag2 import Reader, ReaderError, StoragePlugin, Writer
+from rosbags.serde import SerdeError
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 # What a closed-loop run records: topic -> message type.
@@ -94,14 +97,38 @@ def qos_for(topic: str, publisher: bool = False):
 
 
 # -- reading --------------------------------------------------------------------------------------
+class BagError(ValueError):
+    """A bag that cannot be read (corrupt, truncated, unknown type): names the file and the problem."""
+
+
+# What a damaged bag raises inside rosbags / sqlite / the CDR decoder.
+_READ_ERRORS = (ReaderError, SerdeError, sqlite3.Error, struct.error, KeyError, IndexError, ValueError, OSError)
+
+
 def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode: bool = True) -> Iterator[BagMessage]:
-    """Messages of a bag (directory, .mcap or .db3) in log-time order."""
+    """Messages of a bag (directory, .mcap or .db3) in log-time order; a damaged bag raises
+    :class:`BagError` (also part-way through, so a caller must not commit output before the end)."""
+    try:
+        yield from _read_messages(path, topics, decode)
+    except (BagError, FileNotFoundError):  # a missing bag names itself already
+        raise
+    except _READ_ERRORS as exc:
+        raise BagError(f"bag {path}: cannot be read ({type(exc).__name__}: {exc})") from exc
+
+
+def _read_messages(path: str | Path, topics: Iterable[str] | None, decode: bool) -> Iterator[BagMessage]:
     store = typestore()
     wanted = None if topics is None else set(topics)
     with Reader(Path(path)) as reader:
         conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
         if not conns:
             return
+        for conn in conns:
+            expected = TOPICS.get(conn.topic)
+            if decode and expected is not None and conn.msgtype != expected:
+                raise BagError(f"bag {path}: topic {conn.topic} has type {conn.msgtype}, expected {expected}")
+            if decode and conn.msgtype not in store.fielddefs:
+                raise BagError(f"bag {path}: topic {conn.topic} has unknown message type {conn.msgtype}")
         for conn, log_ns, raw in reader.messages(connections=conns):
             msg = store.deserialize_cdr(raw, conn.msgtype) if decode else bytes(raw)
             yield BagMessage(conn.topic, conn.msgtype, int(log_ns), msg)
@@ -109,8 +136,13 @@ def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode:
 
 def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
     """topic -> (message type, count)."""
-    with Reader(Path(path)) as reader:
-        return {t: (info.msgtype, info.msgcount) for t, info in reader.topics.items()}
+    try:
+        with Reader(Path(path)) as reader:
+            return {t: (info.msgtype, info.msgcount) for t, info in reader.topics.items()}
+    except FileNotFoundError:
+        raise
+    except _READ_ERRORS as exc:
+        raise BagError(f"bag {path}: cannot be read ({type(exc).__name__}: {exc})") from exc
 
 
 # -- recording ------------------------------------------------------------------------------------

@@ -57,6 +57,7 @@ class ControllerNode(Node):
         self.late_cycles = 0
         self.nonfinite = 0
         self._last_start_ns: int | None = None
+        self._last_status, self._last_goal = "", ""
 
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -99,11 +100,17 @@ class ControllerNode(Node):
 
     # -- inputs -----------------------------------------------------------------------------------
     def _on_scan(self, msg: LaserScan) -> None:
-        self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), cv.scan_of_msg(msg))
+        self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), cv.scan_of_msg(msg))  # checked at the cycle
 
     def _on_odom(self, msg: Odometry) -> None:
-        self.frame = msg.header.frame_id or self.frame
-        self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), cv.pose_of_odom(msg))
+        problem = cv.quaternion_problem(msg.pose.pose.orientation)
+        if problem is not None:
+            self.get_logger().warning(f"/odom: {problem}", throttle_duration_sec=2.0)
+        reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), cv.pose_of_odom(msg), msg.header.frame_id)
+        if reason is not None:
+            self.get_logger().warning(f"/{reason} ({self.navigator.odom_refused} refused)", throttle_duration_sec=2.0)
+        else:
+            self.frame = self.navigator.odom_frame or self.frame
 
     def _on_goal(self, msg: PoseStamped) -> None:
         if msg.header.frame_id not in ("", self.frame):
@@ -136,15 +143,36 @@ class ControllerNode(Node):
             self.config_pub.publish(String(data=cv.config_json(self.values, now)))
         self._publish_command(cycle.command, now)
         if self.values["diagnostics"]:
-            totals = {"cycles": self.navigator.cycles, "deadline_misses": self.navigator.misses,
-                      "late_cycles": self.late_cycles, "safety_stops": self.navigator.safety_stops}
+            nav = self.navigator
+            totals = {"cycles": nav.cycles, "deadline_misses": nav.misses,
+                      "late_cycles": self.late_cycles, "safety_stops": nav.safety_stops,
+                      "scans_refused": nav.dropped_scans, "empty_scans": nav.empty_scans,
+                      "invalid_beams": nav.invalid_beams, "odom_refused": nav.odom_refused,
+                      "no_solution": nav.no_solution}
             self.diag_pub.publish(cv.diagnostics_msg(cycle, self.navigator.settings.method, totals, NAME))
         self._publish_visualisation(cycle)
+        self._report(cycle)
         if cycle.deadline_miss:
             self.get_logger().warning(
                 f"cycle took {cycle.compute_s * 1e3:.1f} ms > period {1e3 / self.rate:.0f} ms "
                 f"({self.navigator.misses} misses)", throttle_duration_sec=5.0)
         self._retime()
+
+    def _report(self, cycle: Cycle) -> None:
+        """Throttled warnings for what the operator must know; one line when it clears."""
+        log = self.get_logger()
+        for fault in cycle.faults:
+            if not fault.startswith("odom refused"):  # those are logged on arrival
+                log.warning(fault, throttle_duration_sec=2.0)
+        if cycle.status in ("stale_odom", "stale_scan"):
+            which = "odometry" if cycle.status == "stale_odom" else "scans"
+            log.warning(f"no fresh {which} for more than stale_timeout: commanding standstill",
+                        throttle_duration_sec=2.0)
+        elif self._last_status in ("stale_odom", "stale_scan"):
+            log.info(f"data back ({self._last_status} cleared): {cycle.status}")
+        if cycle.goal_status in ("outside_window", "in_obstacle") and cycle.goal_status != self._last_goal:
+            log.warning(f"goal is {cycle.goal_status.replace('_', ' ')} of the local costmap")
+        self._last_status, self._last_goal = cycle.status, cycle.goal_status
 
     def _publish_command(self, command: np.ndarray, now: int) -> None:
         wheelbase = self.navigator.settings.vehicle.wheelbase

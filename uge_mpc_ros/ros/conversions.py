@@ -35,7 +35,28 @@ def to_stamp(ns: int) -> Time:
 
 
 def yaw_of(q: Any) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    """Yaw of a quaternion; a non-normalised one is normalised, a zero or non-finite one gives
+    NaN (the navigator then refuses the pose; ``quaternion_problem`` says why)."""
+    x, y, z, w = float(q.x), float(q.y), float(q.z), float(q.w)
+    n2 = x * x + y * y + z * z + w * w
+    if not math.isfinite(n2) or n2 < 1e-12:
+        return math.nan
+    if abs(n2 - 1.0) > 1e-6:
+        n = math.sqrt(n2)
+        x, y, z, w = x / n, y / n, z / n, w / n
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def quaternion_problem(q: Any) -> str | None:
+    """What is wrong with an orientation quaternion, or None."""
+    n2 = float(q.x) ** 2 + float(q.y) ** 2 + float(q.z) ** 2 + float(q.w) ** 2
+    if not math.isfinite(n2):
+        return "non-finite quaternion"
+    if n2 < 1e-12:
+        return "zero quaternion"
+    if abs(n2 - 1.0) > 1e-3:
+        return f"non-normalised quaternion (norm {math.sqrt(n2):.4g}), normalised"
+    return None
 
 
 def quaternion(yaw: float) -> Quaternion:
@@ -60,7 +81,7 @@ def odom_msg(pose: np.ndarray, speed: float, yaw_rate: float, ns: int, frame: st
 
 def scan_of_msg(msg: Any) -> Scan:
     return Scan(np.asarray(msg.ranges, dtype=float), float(msg.angle_min), float(msg.angle_increment),
-                float(msg.range_min), float(msg.range_max))
+                float(msg.range_min), float(msg.range_max), float(msg.angle_max))
 
 
 def scan_msg(ranges: np.ndarray, config: LidarConfig, ns: int, frame: str = "laser", rate: float = 10.0) -> LaserScan:
@@ -212,10 +233,11 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
         "v": repr(float(cycle.command[0])), "delta": repr(float(cycle.command[1])),
         "deadline_miss": str(int(cycle.deadline_miss)),
         "odom_stamp_ns": str(cycle.odom_stamp_ns), "scan_stamp_ns": str(cycle.scan_stamp_ns),
-        "scans_fused": str(cycle.scans_fused), **{k: str(v) for k, v in totals.items()},
+        "scans_fused": str(cycle.scans_fused), "goal": cycle.goal_status,
+        "fault": cycle.faults[-1] if cycle.faults else "", **{k: str(v) for k, v in totals.items()},
     }
     level = DiagnosticStatus.OK
-    if cycle.status.startswith("stale") or cycle.deadline_miss:
+    if cycle.status.startswith("stale") or cycle.status == "no_solution" or cycle.deadline_miss or cycle.faults:
         level = DiagnosticStatus.WARN
     status = DiagnosticStatus(level=level, name=DIAG_NAME, hardware_id=hardware_id,
                               message=f"{cycle.status}, {cycle.compute_s * 1e3:.1f} ms")
@@ -227,7 +249,9 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
 
 
 _INT_KEYS = {"rollouts", "deadline_miss", "odom_stamp_ns", "scan_stamp_ns", "scans_fused", "cycles",
-             "deadline_misses", "late_cycles", "safety_stops"}
+             "deadline_misses", "late_cycles", "safety_stops", "scans_refused", "empty_scans", "invalid_beams",
+             "odom_refused", "no_solution", "faults"}
+_STR_KEYS = {"status", "method", "goal", "fault"}
 
 
 def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
@@ -237,7 +261,7 @@ def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
             continue
         rec: dict[str, Any] = {"stamp_ns": stamp_ns(msg.header.stamp)}
         for kv in status.values:
-            if kv.key in ("status", "method"):
+            if kv.key in _STR_KEYS:
                 rec[kv.key] = kv.value
             elif kv.key in _INT_KEYS:
                 rec[kv.key] = int(kv.value)

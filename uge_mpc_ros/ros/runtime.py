@@ -1,18 +1,22 @@
 """Process life cycle shared by the nodes: init, spin, clean exit on SIGINT and SIGTERM.
 
 rclpy's own signal handlers shut the context down before our code runs, so a node could not
-send its last (zero) command. We take the signals ourselves instead: both raise
-KeyboardInterrupt in the spinning thread, the node's ``shutdown()`` runs while the context is
-still valid, and the process exits 0.
+send its last (zero) command. We take the signals ourselves instead, and only set a flag that
+the spin loop checks every ``SPIN_TIMEOUT``: an exception raised at an arbitrary point (a
+KeyboardInterrupt in the middle of a callback) can leave rclpy handles half-used, and the
+clean-up then fails (seen once in about 30 stops: exit 1). The node's ``shutdown()`` runs while
+the context is still valid, and the process exits 0.
 """
 
 from __future__ import annotations
 
 import signal
 import sys
+import threading
 from typing import Callable
 
 import rclpy
+from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
@@ -24,32 +28,49 @@ class StartupError(RuntimeError):
     """A node cannot start (bad parameters, missing world file): exit 2 with the message."""
 
 
-def _interrupt(signum, frame) -> None:  # noqa: ARG001 - signal handler signature
-    raise KeyboardInterrupt
+_STOP = threading.Event()
+
+
+def _request_stop(signum, frame) -> None:  # noqa: ARG001 - signal handler signature
+    _STOP.set()
+
+
+def _first_line(exc: BaseException) -> str:
+    return str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+
+
+def _params_files(args: list[str]) -> str:
+    """`` in FILE`` for the --params-file arguments, so the error names the file to fix."""
+    files = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--params-file"]
+    return f" (params file {', '.join(files)})" if files else ""
 
 
 def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = None) -> int:
     args = sys.argv if args is None else args
-    signal.signal(signal.SIGINT, _interrupt)
-    signal.signal(signal.SIGTERM, _interrupt)
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, _request_stop)
+    signal.signal(signal.SIGTERM, _request_stop)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as exc:  # RCLError: e.g. a params file that does not parse or exist
+        print(f"[{name}] cannot start: {_first_line(exc)}", file=sys.stderr)
+        return 2
     node: Node | None = None
     code = 0
     try:
         node = factory()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        while rclpy.ok():
+        while rclpy.ok() and not _STOP.is_set():
             executor.spin_once(timeout_sec=SPIN_TIMEOUT)
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except ExternalShutdownException:
         pass
     except StartupError as exc:
         print(f"[{name}] cannot start: {exc}", file=sys.stderr)
         code = 2
+    except ParameterException as exc:  # a value of the wrong type or out of range at declaration
+        print(f"[{name}] cannot start: invalid parameter{_params_files(args)}: {_first_line(exc)}", file=sys.stderr)
+        code = 2
     finally:
-        # A second signal during clean-up must not turn the exit into a traceback.
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
         if node is not None:
             shutdown = getattr(node, "shutdown", None)
             if shutdown is not None:
