@@ -22,7 +22,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--set", action="append", default=[], metavar="NAME:=VALUE",
                    help="override a controller parameter (repeatable)")
     p.add_argument("--seed", type=int, default=0, help="controller seed (default 0)")
-    p.add_argument("--time-limit", type=float, default=120.0, help="wall-clock limit in s (default 120)")
+    p.add_argument("--time-limit", type=float, default=180.0,
+                   help="wall-clock limit in s after the goal is sent (default 180)")
     p.add_argument("--out", type=Path, default=Path("out/demo"), help="output folder (bag, logs, figure)")
     p.add_argument("--bag", type=Path, default=None, help="bag path (default OUT/bag); replaced if it exists")
     p.add_argument("--no-bag", action="store_true", help="do not record")

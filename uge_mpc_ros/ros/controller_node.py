@@ -14,6 +14,10 @@ Parameter changes are validated by building the core configs and applied at the 
 
 from __future__ import annotations
 
+import math
+import re
+import time
+
 import numpy as np
 from ackermann_msgs.msg import AckermannDriveStamped
 from diagnostic_msgs.msg import DiagnosticArray
@@ -58,6 +62,7 @@ class ControllerNode(Node):
         self.nonfinite = 0
         self._last_start_ns: int | None = None
         self._last_status, self._last_goal = "", ""
+        self._warned: dict[str, float] = {}  # warning kind -> when last logged
 
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -105,10 +110,10 @@ class ControllerNode(Node):
     def _on_odom(self, msg: Odometry) -> None:
         problem = cv.quaternion_problem(msg.pose.pose.orientation)
         if problem is not None:
-            self.get_logger().warning(f"/odom: {problem}", throttle_duration_sec=2.0)
+            self._warn(f"/odom: {problem}")
         reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), cv.pose_of_odom(msg), msg.header.frame_id)
         if reason is not None:
-            self.get_logger().warning(f"/{reason} ({self.navigator.odom_refused} refused)", throttle_duration_sec=2.0)
+            self._warn(f"/{reason} ({self.navigator.odom_refused} refused)")
         else:
             self.frame = self.navigator.odom_frame or self.frame
 
@@ -163,16 +168,23 @@ class ControllerNode(Node):
         log = self.get_logger()
         for fault in cycle.faults:
             if not fault.startswith("odom refused"):  # those are logged on arrival
-                log.warning(fault, throttle_duration_sec=2.0)
+                self._warn(fault)
         if cycle.status in ("stale_odom", "stale_scan"):
             which = "odometry" if cycle.status == "stale_odom" else "scans"
-            log.warning(f"no fresh {which} for more than stale_timeout: commanding standstill",
-                        throttle_duration_sec=2.0)
+            self._warn(f"no fresh {which} for more than stale_timeout: commanding standstill")
         elif self._last_status in ("stale_odom", "stale_scan"):
             log.info(f"data back ({self._last_status} cleared): {cycle.status}")
         if cycle.goal_status in ("outside_window", "in_obstacle") and cycle.goal_status != self._last_goal:
             log.warning(f"goal is {cycle.goal_status.replace('_', ' ')} of the local costmap")
         self._last_status, self._last_goal = cycle.status, cycle.goal_status
+
+    def _warn(self, text: str, every: float = 2.0) -> None:
+        """A warning throttled per kind of problem (the text without its numbers)."""
+        key = re.sub(r"[-+]?[0-9.]+(e[-+]?[0-9]+)?", "#", text)
+        now = time.monotonic()
+        if now - self._warned.get(key, -math.inf) >= every:
+            self._warned[key] = now
+            self.get_logger().warning(text)
 
     def _publish_command(self, command: np.ndarray, now: int) -> None:
         wheelbase = self.navigator.settings.vehicle.wheelbase

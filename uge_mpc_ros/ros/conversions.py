@@ -234,7 +234,8 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
         "deadline_miss": str(int(cycle.deadline_miss)),
         "odom_stamp_ns": str(cycle.odom_stamp_ns), "scan_stamp_ns": str(cycle.scan_stamp_ns),
         "scans_fused": str(cycle.scans_fused), "goal": cycle.goal_status,
-        "fault": cycle.faults[-1] if cycle.faults else "", **{k: str(v) for k, v in totals.items()},
+        "fault": " | ".join(dict.fromkeys(cycle.faults)), "faults": str(len(cycle.faults)),  # distinct reasons
+        **{k: str(v) for k, v in totals.items()},
     }
     level = DiagnosticStatus.OK
     if cycle.status.startswith("stale") or cycle.status == "no_solution" or cycle.deadline_miss or cycle.faults:
