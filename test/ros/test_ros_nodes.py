@@ -125,8 +125,11 @@ def test_live_commands_agree_and_visualisation_is_published(launch, client):
     client.node.create_subscription(MarkerArray, f"{NODE}/candidates", got["markers"].append, 1)
     client.node.create_subscription(OccupancyGrid, f"{NODE}/costmap", got["costmap"].append, 1)
     client.node.create_subscription(Odometry, "/odom", got["odom"].append, 10)
+    # Every stream asserted on below is waited for: subscriptions made after the nodes started
+    # match at their own pace (discovery), so none may be assumed to have data yet.
     client.spin_until(lambda: sum(m.drive.speed > 0.1 for m in seen.drives) >= 20 and len(seen.twists) >= 20
-                      and got["costmap"], 40.0, "20 moving commands, as many twists, and a costmap")
+                      and all(got[k] for k in ("costmap", "plan", "markers", "odom")), 40.0,
+                      "20 moving commands, as many twists, a plan, markers, a costmap and odometry")
     # Same QoS, same publisher order per cycle: the k-th of each belong together, except that one
     # stream may have started a message earlier; align on the best offset.
     best = min((0, 1, -1), key=lambda off: _mismatch(seen.drives, seen.twists, off))
