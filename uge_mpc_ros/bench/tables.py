@@ -45,17 +45,19 @@ def _goal_key(goal: Sequence[float]) -> tuple[int, int] | tuple[float, float]:
     return tuple(int(v) for v in g) if all(v.is_integer() for v in g) else g
 
 
-def to_table(summary: dict, methods: Sequence[str]) -> str:
-    """Table I markdown from ``to.summarise`` output."""
+def _to_columns(summary: dict) -> tuple[list[tuple], list[str]]:
+    """Table I's columns (goal, world) in first-seen goal order, open world first, and the header."""
     worlds = sorted({w for w, _, _ in summary}, key=lambda w: (w != "to_open", w))
-    goals = []
-    for w, g, _ in summary:
-        if g not in goals:
-            goals.append(g)
+    goals = list(dict.fromkeys(g for _, g, _ in summary))
     cols = [(g, w) for g in goals for w in worlds]
     head = "| Method | " + " | ".join(f"({_goal_key(g)[0]:g}, {_goal_key(g)[1]:g}) {w.replace('to_', '')}"
                                       for g, w in cols) + " |"
-    lines = [head, "|" + "---|" * (len(cols) + 1)]
+    return cols, [head, "|" + "---|" * (len(cols) + 1)]
+
+
+def to_table(summary: dict, methods: Sequence[str]) -> str:
+    """Table I markdown from ``to.summarise`` output."""
+    cols, lines = _to_columns(summary)
     for m in methods:
         ours = []
         paper = []
@@ -71,15 +73,7 @@ def to_table(summary: dict, methods: Sequence[str]) -> str:
 
 def to_iterations_table(summary: dict, methods: Sequence[str], field: str = "iters", digits: int = 1) -> str:
     """Mean iterations (or another summary ``field``) over successes, same columns as Table I."""
-    worlds = sorted({w for w, _, _ in summary}, key=lambda w: (w != "to_open", w))
-    goals = []
-    for w, g, _ in summary:
-        if g not in goals:
-            goals.append(g)
-    cols = [(g, w) for g in goals for w in worlds]
-    head = "| Method | " + " | ".join(f"({_goal_key(g)[0]:g}, {_goal_key(g)[1]:g}) {w.replace('to_', '')}"
-                                      for g, w in cols) + " |"
-    lines = [head, "|" + "---|" * (len(cols) + 1)]
+    cols, lines = _to_columns(summary)
     for m in methods:
         cells = []
         for g, w in cols:
