@@ -83,6 +83,10 @@ class NavigatorSettings:
         if self.controller.dt > self.navigator.period + 1e-9:
             raise ValueError(f"model dt={self.controller.dt} s is longer than the control period "
                              f"{self.navigator.period:.3f} s (control_rate={self.navigator.control_rate} Hz)")
+        steps = self.navigator.period / self.controller.dt
+        if abs(steps - round(steps)) > 1e-6:  # the warm start shifts by whole model steps
+            raise ValueError(f"the control period {self.navigator.period:.4f} s is not a whole number of "
+                             f"model steps dt={self.controller.dt} s ({steps:.3f})")
 
     @property
     def shifts_per_cycle(self) -> int:
@@ -235,7 +239,11 @@ class Navigator:
         start = time.perf_counter()
         self._apply_pending()
         fused = self._fuse_scans(int(now_ns))
-        out = self._decide(int(now_ns))
+        try:
+            out = self._decide(int(now_ns))
+        except Exception:
+            self._last_command = np.zeros(2)  # the caller sends a stop: predict with what was sent
+            raise
         out.faults, self._faults = self._faults, []
         out.scans_fused = fused
         out.scan_stamp_ns = self.last_scan_ns
@@ -327,7 +335,8 @@ class Navigator:
             self.dropped_scans += skipped
             self._faults.append(f"{skipped} scans skipped: more than {_MAX_SCANS_PER_CYCLE} arrived in one cycle")
             del self._scans[:skipped]
-        for stamp, scan in sorted(self._scans, key=lambda s: s[0]):
+        queued, self._scans = self._scans, []  # taken whatever happens: a bad scan must not stick
+        for stamp, scan in sorted(queued, key=lambda s: s[0]):
             reason = self._scan_problem(stamp, scan, now_ns)
             pose = self._pose_at(stamp) if reason is None else None
             if reason is None and pose is None:
@@ -349,7 +358,6 @@ class Navigator:
                 continue
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
-        self._scans.clear()
         return fused
 
     def _scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:

@@ -25,7 +25,7 @@ def lognormal_parameters(mean: float, variance: float) -> tuple[float, float]:
 @dataclass(frozen=True)
 class LogMppiConfig(MppiConfig):
     ln_mean: float = 1.0  # mean of the log-normal factor exp(z)
-    ln_variance: float = 1.0  # its variance: NLN variance = Sigma_u * (1 + ln_variance)
+    ln_variance: float = 1.0  # its variance: NLN variance = Sigma_u * (ln_variance + ln_mean^2)
 
     def __post_init__(self) -> None:
         if not (self.ln_mean > 0 and self.ln_variance > 0):

@@ -37,21 +37,27 @@ class UgeConfig(SamplerConfig):
     separation: bool = True  # False: the ablation "UGE without separation"
 
     @property
+    def separation_iterations(self) -> int:
+        """K as spent: the ablation without separation runs none (and rolls out no candidate)."""
+        return self.iterations if self.separation else 0
+
+    @property
     def candidates(self) -> int:
         if self.candidates_per_particle:
             return self.candidates_per_particle
         spare = self.sample_budget - self.num_particles - self.mppi_samples - 1
-        per = self.iterations * (self.num_particles - 1)
+        per = self.separation_iterations * (self.num_particles - 1)
         return max(spare // per, 1) if per > 0 else 0
 
     def rollouts_per_step(self) -> tuple[int, str]:
-        n, k, l = self.num_particles, self.iterations, self.mppi_samples
+        n, k, l = self.num_particles, self.separation_iterations, self.mppi_samples
         if n < 2 or k < 0 or l < 1 or self.candidates_per_particle < 0:
             raise ValueError(
                 f"need num_particles >= 2 (got {n}), iterations >= 0 (got {k}), mppi_samples >= 1 (got {l})"
             )
-        if len(self.process_noise) != 3 or not all(q > 0 and math.isfinite(q) for q in self.process_noise):
-            raise ValueError(f"process_noise={self.process_noise!r} must be three positive variances")
+        # Below 1e-6 the 3x3 determinants of the kernel's 8-step products leave float64's normal range.
+        if len(self.process_noise) != 3 or not all(1e-6 <= q <= 1e3 for q in self.process_noise):
+            raise ValueError(f"process_noise={self.process_noise!r} must be three variances in [1e-6, 1e3]")
         m = self.candidates
         used = n + k * (n - 1) * m + l + 1
         return used, f"{n} particles + {k} iterations x {n - 1} particles x {m} candidates + {l} MPPI samples + 1 plan"
