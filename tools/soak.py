@@ -31,7 +31,7 @@ import numpy as np
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.closed_loop import (CONTROLLER_MODULE, FAKE_LIDAR_MODULE, node_command, package_file,
-                                         start_process, stop_process)
+                                         Supervisor, start_process, stop_process)
 
 
 def rss_mb(pid: int) -> float:
@@ -67,16 +67,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--rss-every", type=float, default=10.0, help="s between RSS samples")
     args = p.parse_args(argv)
 
-    import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import PoseStamped
     from rcl_interfaces.msg import Parameter as ParameterMsg
     from rcl_interfaces.msg import ParameterType, ParameterValue
     from rcl_interfaces.srv import SetParameters
-    from rclpy.context import Context
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-    from std_msgs.msg import String
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
 
     from uge_mpc_ros.ros.conversions import goal_pose_msg, parse_diagnostics
     from uge_mpc_ros.world import World, resolve_world_path
@@ -91,15 +87,9 @@ def main(argv: list[str] | None = None) -> int:
                     "seed": args.seed}
     ctrl_params = {"goal_enabled": False, "goal_radius": float(world.goal_radius), "seed": args.seed}
 
-    context = Context()
-    rclpy.init(context=context, domain_id=domain, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
-    node = rclpy.create_node("uge_mpc_soak", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    status: dict = {}
+    supervisor = Supervisor(domain, "uge_mpc_soak")
+    node, executor, status = supervisor.node, supervisor.executor, supervisor.status
     records: list[dict] = []
-    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    node.create_subscription(String, "/fake_lidar_node/status", lambda m: status.update(json.loads(m.data)), latched)
 
     def on_diag(msg) -> None:
         rec = parse_diagnostics(msg)
@@ -192,9 +182,7 @@ def main(argv: list[str] | None = None) -> int:
         for name in ("uge_mpc_node", "fake_lidar_node"):
             if name in procs:
                 codes[name].append(stop_process(procs[name], signal.SIGINT))
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown(context=context)
+        supervisor.close()
 
     last = records[-1] if records else {}
     first60 = [r for r in records if t0 is not None and r["wall"] - t0 <= 60.0]

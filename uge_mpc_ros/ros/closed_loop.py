@@ -169,15 +169,43 @@ def _ready(node, status: dict, poses: list, cycles: list, goal_pub) -> bool:
             and all(node.count_publishers(t) > 0 for t in _EXPECTED))
 
 
+class Supervisor:
+    """The in-process node that starts, drives and watches a fake-LiDAR + controller pair: its
+    own rclpy context on ``domain``, a single-threaded executor, and the simulator's latched
+    ``~/status`` (JSON) in ``status``. Used by ``run_closed_loop`` and ``tools/soak.py``."""
+
+    def __init__(self, domain: int, name: str) -> None:
+        import rclpy
+        from rclpy.context import Context
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from std_msgs.msg import String
+
+        self.context = Context()
+        rclpy.init(context=self.context, domain_id=domain,
+                   signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.status: dict = {}
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.node.create_subscription(String, "/fake_lidar_node/status",
+                                      lambda m: self.status.update(json.loads(m.data)), latched)
+
+    def close(self) -> None:
+        import rclpy
+
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
 def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
-    import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from nav_msgs.msg import Odometry
-    from rclpy.context import Context
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+    from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
     from sensor_msgs.msg import LaserScan
-    from std_msgs.msg import String
 
     from ..world import World, resolve_world_path
     from .bag import BagRecorder
@@ -195,16 +223,10 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
     lidar_params = {"world": str(world_path), "goal_index": cfg.goal_index, **cfg.lidar_params}
     logs = {"fake_lidar_node": cfg.log_dir / "fake_lidar_node.log", "uge_mpc_node": cfg.log_dir / "uge_mpc_node.log"}
 
-    context = Context()
-    rclpy.init(context=context, domain_id=domain, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
-    node = rclpy.create_node("uge_mpc_supervisor", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    status: dict = {}
+    supervisor = Supervisor(domain, "uge_mpc_supervisor")
+    node, executor, status = supervisor.node, supervisor.executor, supervisor.status
     cycles: list[dict] = []
     poses: list[np.ndarray] = []
-    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    node.create_subscription(String, "/fake_lidar_node/status", lambda m: status.update(json.loads(m.data)), latched)
     node.create_subscription(Odometry, "/odom", lambda m: poses.append(pose_of_odom(m)), 100)
     scans: list[int] = []
     node.create_subscription(LaserScan, "/scan", lambda raw: scans.append(len(raw)), qos_profile_sensor_data, raw=True)
@@ -285,8 +307,6 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
         if recorder is not None:
             recorder.close()
             counts = dict(recorder.counts)
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown(context=context)
+        supervisor.close()
     return ClosedLoopResult(outcome, status, cycles, np.array(poses).reshape(-1, 3), exit_codes,
                             time.monotonic() - start, domain, cfg.bag, counts, logs)
