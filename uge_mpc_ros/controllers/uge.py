@@ -34,6 +34,10 @@ DEFAULT_Q = (0.2, 0.2, 0.01)
 # "hellinger_sum": the ranking before issue 10 (sum H^2, ties at H^2 = 1 broken by the summed
 # Bhattacharyya distance), kept so that bags recorded with it replay exactly.
 SELECTIONS = ("hellinger", "random", "euclidean", "hellinger_sum")
+# Where UGE-MPC's MPPI samples go: "best" (Alg. 2: all around the cheapest particle) or
+# "best_and_nominal" (when an explored particle is the cheapest, half of them around it and half
+# around the warm start, and the cheaper update wins; docs/algorithms-notes.md, "Loops").
+REFINES = ("best", "best_and_nominal")
 
 
 def overlap_score(log_bc: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -67,6 +71,7 @@ class UgeConfig(SamplerConfig):
     # Issue 11 item 1: the last cycle's separated particles, shifted, start the next cycle's
     # separation (instead of fresh perturbations of the nominal): exploration that persists.
     persistent: bool = False
+    refine: str = "best"
 
     @property
     def separation_iterations(self) -> int:
@@ -85,6 +90,11 @@ class UgeConfig(SamplerConfig):
         n, k, l = self.num_particles, self.separation_iterations, self.mppi_samples
         if self.selection not in SELECTIONS:
             raise ValueError(f"selection={self.selection!r} must be one of {', '.join(SELECTIONS)}")
+        if self.refine not in REFINES:
+            raise ValueError(f"refine={self.refine!r} must be one of {', '.join(REFINES)}")
+        if self.refine == "best_and_nominal" and self.mppi_samples < 2:
+            raise ValueError(f"refine=best_and_nominal splits the MPPI samples in two: need mppi_samples >= 2 "
+                             f"(got {self.mppi_samples})")
         if n < 2 or k < 0 or l < 1 or self.candidates_per_particle < 0:
             raise ValueError(
                 f"need num_particles >= 2 (got {n}), iterations >= 0 (got {k}), mppi_samples >= 1 (got {l})"
@@ -166,8 +176,28 @@ class UgeMpc(Controller):
             self._kept = particles[1:].copy()
         costs = self.evaluate(means, particles, costmap, goal).total
         best = int(np.argmin(costs))
-        out = mppi_update(self, state, particles[best], costmap, goal, cfg.mppi_samples,
-                          nominal_cost=float(costs[best]))
+        refined = best
+        if cfg.refine == "best_and_nominal" and best != 0:
+            out, refined = self._refine_both(state, particles, costs, best, costmap, goal)
+        else:
+            out = mppi_update(self, state, particles[best], costmap, goal, cfg.mppi_samples,
+                              nominal_cost=float(costs[best]))
         self.nominal = self.feasible(out["mean"])
         return {"candidates": means, "candidate_costs": costs, "candidate_covariances": covs,
-                "best_particle": best, "particle_controls": particles}
+                "best_particle": best, "refined_particle": refined, "particle_controls": particles}
+
+    def _refine_both(self, state: np.ndarray, particles: np.ndarray, costs: np.ndarray, best: int,
+                     costmap: Costmap, goal: np.ndarray) -> tuple[dict, int]:
+        """MPPI updates around the cheapest particle and around the warm start (particle 0), the
+        samples split between them; the update whose best sample is cheaper wins. A warm start that
+        turned bad this cycle (a newly mapped obstacle, a missed goal disk) is then repaired
+        locally when a small change suffices, instead of being replaced by a far explored particle
+        (a U-turn or a loop) that only happens to be cheaper than the broken warm start."""
+        half = self.config.mppi_samples // 2
+        around_best = mppi_update(self, state, particles[best], costmap, goal, self.config.mppi_samples - half,
+                                  nominal_cost=float(costs[best]))
+        around_nominal = mppi_update(self, state, particles[0], costmap, goal, half,
+                                     nominal_cost=float(costs[0]))
+        if np.min(around_nominal["costs"]) < np.min(around_best["costs"]):
+            return around_nominal, 0
+        return around_best, best
