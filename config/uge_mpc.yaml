@@ -27,6 +27,13 @@
       num_particles: 6
       iterations: 8
       mppi_samples: 126
+      # Not the paper's Alg. 2 (refine: best): when an explored particle is the cheapest, half of
+      # the MPPI samples refine it and half the warm start, and the cheaper update wins. Without
+      # it a warm start broken by a newly mapped obstacle is replaced by a far particle (a U-turn)
+      # and the truck drives full circles: truck + geodesic, budget 512, Table II worlds 20 runs
+      # each: 40/100 runs with a loop -> 2/100, success 0.92 -> 0.98, SPL 0.74 -> 0.89; generated
+      # test worlds: 0.82 -> 0.98 (docs/algorithms-notes.md, "Loops"). No step-time cost.
+      refine: best_and_nominal
     vehicle:
       wheelbase: 0.5
       length: 0.8

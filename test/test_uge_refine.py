@@ -4,6 +4,8 @@ the update whose best sample is cheaper wins. Checked on hand-built particles in
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -82,3 +84,15 @@ def test_same_budget_and_same_plan_when_the_warm_start_is_cheapest(vehicle, open
 def test_invalid_refine_settings_are_refused_with_the_reason(vehicle, settings, reason) -> None:
     with pytest.raises(ValueError, match=reason):
         UgeConfig(**settings).rollouts_per_step()
+
+
+def test_the_vehicle_file_turns_it_on_and_a_bad_value_is_refused_as_a_parameter() -> None:
+    import yaml
+
+    from uge_mpc_ros.ros.params import settings_from_values
+
+    tree = yaml.safe_load((Path(__file__).parents[1] / "config" / "uge_mpc.yaml").read_text())["/**"]["ros__parameters"]
+    assert tree["uge"]["refine"] == "best_and_nominal"
+    assert settings_from_values({"method": "uge", "uge.refine": "best_and_nominal"}).controller.refine == "best_and_nominal"
+    with pytest.raises(ValueError, match="refine='sideways' must be one of best, best_and_nominal"):
+        settings_from_values({"method": "uge", "uge.refine": "sideways"})

@@ -72,6 +72,8 @@ _METHOD_FIELDS = {
     "process_noise": ("diagonal of the process noise Q [m^2, m^2, rad^2] for the covariances", None, None),
     "separation": ("run the uncertainty-guided separation (False: ablation)", None, None),
     "persistent": ("UGE: the last cycle's separated particles, shifted, start the next separation", None, None),
+    "refine": ("UGE: MPPI samples around the cheapest particle ('best', Alg. 2) or, when an explored "
+               "particle is the cheapest, split with the warm start ('best_and_nominal')", None, None),
 }
 _VEHICLE = {
     "wheelbase": ("wheelbase L (m); yaw rate = v tan(delta) / L", 0.01, 10.0),
