@@ -5,8 +5,13 @@ class from recorded messages, so a replay reproduces what the vehicle computed. 
 in explicitly (nanoseconds, the message stamps' clock), never read here, which is what makes
 replay deterministic. Every command that leaves :meth:`Navigator.cycle` is finite and within
 the vehicle limits; anything doubtful (stale data, no goal, goal reached) yields zero.
-Odometry is kept as tracks (``odometry.py``): a gap or a jump starts a new one, and the goal
-test and the scan poses never look across one.
+
+The cycle wires units with one job each: the input gate (``input_gate.py``: stamps, frames,
+odometry tracks and jumps, staleness, the scan queue), scan fusion (``scan_fusion.py``: the
+admitted scans -> the local map), the goal in force (``goal.py``), the controller, and the
+command stage (``command_stage.py``: limits, smoother, collision monitor, e-stop). What stays
+here is the decision between them: which status, the latency prediction, the no-solution stop,
+recovery and the progress checker's reaction.
 """
 
 from __future__ import annotations
@@ -24,27 +29,21 @@ from .cost import CostConfig
 from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
 from .frames import PlanarMount
+from .goal import GOAL_IN_OBSTACLE, GOAL_OK, GOAL_OUTSIDE, NEW, SAME, GoalState, goal_status  # noqa: F401
+from .input_gate import STALE_ODOM, STALE_SCAN, WAITING, GateConfig, InputGate, Scan  # noqa: F401
 from .local_map import LocalMapConfig, RollingCostmap
-from .odometry import OdometryTracker, TrackConfig, path_distance, wrap
+from .odometry import OdometryTracker, TrackConfig
 from .progress import ProgressChecker, ProgressConfig
 from .recovery import Recovery, RecoveryConfig
+from .scan_fusion import ScanFusion
 
-# Cycle status values (published in diagnostics; replay compares them).
-DRIVING, REACHED, NO_GOAL, WAITING, STALE_ODOM, STALE_SCAN, NO_SOLUTION, ERROR, E_STOP = (
-    "driving", "reached", "no_goal", "waiting", "stale_odom", "stale_scan", "no_solution", "error", "e_stop")
+# Cycle status values (published in diagnostics; replay compares them). The input gate decides
+# WAITING, STALE_ODOM and STALE_SCAN; they, Scan and the GOAL_* checks are importable from here.
+DRIVING, REACHED, NO_GOAL, NO_SOLUTION, ERROR, E_STOP = (
+    "driving", "reached", "no_goal", "no_solution", "error", "e_stop")
 RECOVERING = "recovering"  # backing up after a persistent no_solution (the only non-driving motion)
 STUCK = "stuck"  # no solution and no recovery left: held at zero (diagnostics: ERROR)
 _PURSUING = (DRIVING, NO_SOLUTION, RECOVERING, STUCK)  # the progress checker runs through these
-# Goal checks (reported with every driving cycle).
-GOAL_OK, GOAL_OUTSIDE, GOAL_IN_OBSTACLE = "ok", "outside_window", "in_obstacle"
-# Input sanity limits. Stamps from further ahead than the skew would keep stale data "fresh".
-# Odometry stamped after the last cycle time + period + skew waits for the next cycle (where the
-# time is known) instead of entering the track: a far-future stamp must not end the track as a
-# "gap". Jumps and gaps are the odometry tracker's (odometry.py).
-_MAX_CLOCK_SKEW_NS = 200_000_000
-_MAX_DEFERRED_ODOM = 64
-_MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
-_MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
 _NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than drive into it
 
 
@@ -162,19 +161,6 @@ class NavigatorSettings:
         return max(1, round(self.navigator.period / self.controller.dt))
 
 
-@dataclass(frozen=True)
-class Scan:
-    """The fields of a sensor_msgs/LaserScan the map needs (ranges in m, inf = no return)."""
-
-    ranges: np.ndarray
-    angle_min: float
-    angle_increment: float
-    range_min: float
-    range_max: float
-    angle_max: float = math.nan  # when known, the beam count must agree with the angles
-    mount: PlanarMount | None = None  # the LiDAR in the base frame (from TF); None: the configured one
-
-
 @dataclass
 class Cycle:
     """What one cycle did; the node turns it into messages, replay into a report."""
@@ -205,7 +191,7 @@ class Cycle:
 
 
 class Navigator:
-    """Owns the controller, the rolling map, the latest data and the goal."""
+    """Owns the units of the cycle (input gate, scan fusion, goal, controller, map, command stage)."""
 
     def __init__(self, settings: NavigatorSettings = NavigatorSettings()) -> None:
         self.settings = settings
@@ -213,31 +199,71 @@ class Navigator:
         self.map = RollingCostmap(settings.local_map, settings.vehicle)
         self.stage = self._make_stage(settings)
         self._pending: NavigatorSettings | None = None
-        self.odom = OdometryTracker(settings.track)
-        self._deferred: list[tuple[int, np.ndarray]] = []  # odometry stamped beyond _odom_horizon_ns
-        self._odom_horizon_ns: int | None = None  # last cycle + period + skew (None before the first)
-        self._scans: list[tuple[int, Scan]] = []
-        self.last_scan_ns = -1
-        self.goal: np.ndarray | None = None
-        self.goal_yaw: float | None = None
-        self._goal_anchor: tuple[np.ndarray, float | None] | None = None  # (goal, yaw) in force
-        self.reached = False
-        self._goal_checked: tuple[int, int] | None = None  # (track, odom stamp) the goal test covered
+        self._faults: list[str] = []  # inputs refused (or cleaned) since the last cycle; shared by the units
+        self.gate = InputGate(self._gate_config(settings), self._faults, self._restart_track)
+        self.fusion = ScanFusion(self._faults)
+        self.goal_state = GoalState()
         self.recovery = Recovery()
         self.progress = ProgressChecker(settings.navigator.progress)
         self.cycles = 0
         self.misses = 0
-        self.dropped_scans = 0  # refused scans (header, stamp, no pose)
-        self.empty_scans = 0  # fused but without a single valid beam: do not count as fresh
-        self.invalid_beams = 0  # NaN / negative / zero / below range_min values ignored
-        self.odom_refused = 0
         self.no_solution = 0
         self.safety_stops = 0
-        self.odom_frame = ""  # the first frame seen; odometry in another frame is refused
-        self.tracks_restarted = 0  # odometry gaps and confirmed jumps (each cleared the map)
-        self._faults: list[str] = []
         self.estop = False  # latched by the node's e-stop inputs: every cycle commands zero
 
+    # -- what the node, replay and the tests read ------------------------------------------------
+    @property
+    def odom(self) -> OdometryTracker:
+        return self.gate.odom
+
+    @property
+    def odom_frame(self) -> str:
+        return self.gate.odom_frame
+
+    @property
+    def odom_refused(self) -> int:
+        return self.gate.odom_refused
+
+    @property
+    def tracks_restarted(self) -> int:
+        """Odometry gaps and confirmed jumps (each cleared the map)."""
+        return self.gate.tracks_restarted
+
+    @property
+    def dropped_scans(self) -> int:
+        """Refused scans (flood cap, header, stamp, no pose, rejected by the map)."""
+        return self.gate.scans_refused + self.fusion.refused
+
+    @property
+    def empty_scans(self) -> int:
+        """Fused but without a single valid beam: they do not count as fresh."""
+        return self.fusion.empty_scans
+
+    @property
+    def invalid_beams(self) -> int:
+        return self.fusion.invalid_beams
+
+    @property
+    def last_scan_ns(self) -> int:
+        return self.fusion.last_scan_ns
+
+    @property
+    def goal(self) -> np.ndarray | None:
+        return self.goal_state.goal
+
+    @property
+    def goal_yaw(self) -> float | None:
+        return self.goal_state.yaw
+
+    @property
+    def reached(self) -> bool:
+        return self.goal_state.reached
+
+    @property
+    def no_progress_events(self) -> int:
+        return self.progress.events
+
+    # -- inputs -----------------------------------------------------------------------------------
     def set_estop(self, active: bool) -> None:
         """Hold the vehicle (status ``e_stop``, zero command) until released; the map keeps updating."""
         if self.estop and not active:
@@ -246,10 +272,9 @@ class Navigator:
 
     def reset_inputs(self) -> None:
         """Forget odometry, scans and the map (the clock jumped back: every stored stamp is void)."""
-        self.odom = OdometryTracker(self.settings.track)
-        self._deferred, self._scans = [], []
-        self.last_scan_ns = -1
-        self._goal_checked = None
+        self.gate.reset()
+        self.fusion.reset()
+        self.goal_state.forget_sweep()
         self.map.clear()
         self.controller.reset()
         self.recovery.reset()
@@ -267,7 +292,6 @@ class Navigator:
         self.controller.reset(seed=self.settings.controller.seed)
         return time.perf_counter() - start
 
-    # -- inputs -----------------------------------------------------------------------------------
     def reconfigure(self, settings: NavigatorSettings) -> None:
         """Take ``settings`` from the next cycle on (never in the middle of one)."""
         self._pending = settings
@@ -281,104 +305,49 @@ class Navigator:
         executed; the next cycles re-optimise it for the new goal), so a goal stream that moves
         more than the tolerance does not brake the truck to a standstill plan at every message.
         A first goal, or one after arrival, starts the controller from standing still."""
-        if goal is not None:
-            goal = np.asarray(goal, dtype=float)[:2]
-            if goal.shape != (2,) or not np.isfinite(goal).all():
-                raise ValueError(f"goal must be two finite numbers, got {goal!r}")
-            if yaw is not None and not math.isfinite(yaw):
-                raise ValueError(f"goal yaw must be finite, got {yaw!r}")
-            if self._goal_anchor is not None and self._same_goal(goal, yaw, *self._goal_anchor):
-                if self._goal_anchor[1] is None and yaw is not None:  # the first heading: later ones compare to it
-                    self._goal_anchor = (self._goal_anchor[0], float(yaw))
-                    self.goal_yaw = float(yaw)
-                return
-        under_way = self.goal is not None and goal is not None and not self.reached
-        self.goal = goal
-        self.goal_yaw = None if yaw is None or goal is None else float(yaw)
-        self._goal_anchor = None if goal is None else (goal.copy(), self.goal_yaw)
-        self.reached = False
+        nav = self.settings.navigator
+        change = self.goal_state.set(goal, yaw, nav.goal_tolerance, nav.goal_yaw_tolerance)
+        if change == SAME:
+            return
         self.recovery.reset()
         self.progress.reset(new_goal=True)
-        if not under_way:
+        if change == NEW:
             self.controller.reset()
-
-    def _same_goal(self, goal: np.ndarray, yaw: float | None, anchor: np.ndarray, anchor_yaw: float | None) -> bool:
-        nav = self.settings.navigator
-        if float(np.hypot(*(goal - anchor))) > nav.goal_tolerance:
-            return False
-        return yaw is None or anchor_yaw is None or abs(wrap(yaw - anchor_yaw)) <= nav.goal_yaw_tolerance
 
     def on_odom(self, stamp_ns: int, pose: np.ndarray, frame: str = "") -> str | None:
         """Take one odometry message; returns why it was refused (None: accepted, or held for
         the next cycle). A refused message is simply not used: staleness then stops the vehicle."""
-        stamp_ns = int(stamp_ns)
-        pose = np.asarray(pose, dtype=float)
-        if pose.shape != (3,) or not np.isfinite(pose).all():
-            return self._refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
-        if frame and self.odom_frame and frame != self.odom_frame:
-            return self._refuse_odom(f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}")
-        if self._odom_horizon_ns is not None and stamp_ns > self._odom_horizon_ns:
-            if len(self._deferred) >= _MAX_DEFERRED_ODOM:
-                return self._refuse_odom(f"odom refused: more than {_MAX_DEFERRED_ODOM} messages stamped "
-                                         f"after the last cycle")
-            self._deferred.append((stamp_ns, pose))  # decided at the next cycle, when the time is known
-            return None
-        return self._accept_odom(stamp_ns, pose, frame)
+        return self.gate.on_odom(stamp_ns, pose, frame)
 
-    def _accept_odom(self, stamp_ns: int, pose: np.ndarray, frame: str) -> str | None:
-        verdict = self.odom.accept(stamp_ns, pose)
-        if verdict.refused is not None:
-            return self._refuse_odom(verdict.refused)
-        self.odom_frame = self.odom_frame or frame
-        if verdict.new_track is not None:
-            self._restart_track(verdict.new_track)
-        return None
+    def on_scan(self, stamp_ns: int, scan: Scan) -> None:
+        """Queue a scan; it is fused at the next cycle with the odometry of its stamp."""
+        self.gate.on_scan(stamp_ns, scan)
 
-    def _refuse_odom(self, reason: str) -> str:
-        self.odom_refused += 1
-        self._faults.append(reason)
-        return reason
-
-    def _restart_track(self, why: str) -> None:
-        """A gap or a confirmed jump: the old map, warm start, goal sweep and reached latch are
-        void (the vehicle may have been moved; if it is still at the goal, the test says so again)."""
-        self.tracks_restarted += 1
-        self._faults.append(why)
-        self.reached = False
+    def _restart_track(self) -> None:
+        """A gap or a confirmed jump (the gate counted and named it): the old map, warm start,
+        goal sweep and reached latch are void (the vehicle may have been moved)."""
+        self.goal_state.restart()
         self.map.clear()
         self.controller.reset()
         self.recovery.reset()
         self.progress.reset()
-        self._goal_checked = None
-
-    def _take_deferred(self, now_ns: int) -> None:
-        """Odometry held back at arrival: refused if still in the future, else taken in order."""
-        deferred, self._deferred = sorted(self._deferred, key=lambda d: d[0]), []
-        for stamp, pose in deferred:
-            if stamp > now_ns + _MAX_CLOCK_SKEW_NS:
-                self._refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future")
-            else:
-                self._accept_odom(stamp, pose, "")  # the frame was checked at arrival
-
-    def on_scan(self, stamp_ns: int, scan: Scan) -> None:
-        """Queue a scan; it is fused at the next cycle with the odometry of its stamp."""
-        self._scans.append((int(stamp_ns), scan))
 
     # -- the cycle --------------------------------------------------------------------------------
     def cycle(self, now_ns: int) -> Cycle:
         start = time.perf_counter()
+        now_ns = int(now_ns)
         self._apply_pending()
-        self._take_deferred(int(now_ns))
-        self._odom_horizon_ns = int(now_ns) + int(self.settings.navigator.period * 1e9) + _MAX_CLOCK_SKEW_NS
-        fused = self._fuse_scans(int(now_ns))
+        self.gate.begin_cycle(now_ns)
+        fused = self.fusion.fuse(self.gate.take_scans(now_ns), now_ns, self.map, self.settings.navigator.lidar_mount)
         try:
-            out = Cycle(int(now_ns), E_STOP, np.zeros(2)) if self.estop else self._decide(int(now_ns))
+            out = Cycle(now_ns, E_STOP, np.zeros(2)) if self.estop else self._decide(now_ns)
         except Exception as exc:  # noqa: BLE001 - a bug must stop the vehicle, through the stage
             self._faults.append(f"cycle failed: {exc!r}")
-            out = Cycle(int(now_ns), ERROR, np.zeros(2))
+            out = Cycle(now_ns, ERROR, np.zeros(2))
         if out.status not in _PURSUING:  # stopped for another reason: the progress window starts over
             self.progress.reset()
-        out.faults, self._faults = self._faults, []
+        out.faults = self._faults.copy()
+        self._faults.clear()  # cleared in place: the gate and the fusion append to this list
         out.scans_fused = fused
         out.scan_stamp_ns = self.last_scan_ns
         out.requested = out.command
@@ -398,34 +367,22 @@ class Navigator:
     def _decide(self, now_ns: int) -> Cycle:
         zero = np.zeros(2)
         nav = self.settings.navigator
-        timeout_ns = int(nav.stale_timeout * 1e9)
-        newest = self.odom.newest
-        if newest is not None and newest[0] > now_ns + _MAX_CLOCK_SKEW_NS:
-            # checked here, where the time is known: it must not keep the odometry "fresh"
-            self._faults.append(f"odom dropped: stamp {(newest[0] - now_ns) * 1e-9:.3f} s in the future")
-            self.odom_refused += self.odom.drop_newer_than(now_ns + _MAX_CLOCK_SKEW_NS)
-            newest = self.odom.newest
-        if newest is None or self.last_scan_ns < 0:
-            return Cycle(now_ns, WAITING, zero)
-        odom_ns, odom_pose = newest
-        odom_pose = odom_pose.copy()
-        if now_ns - odom_ns > timeout_ns:
-            return Cycle(now_ns, STALE_ODOM, zero, odom_stamp_ns=odom_ns)
-        if now_ns - self.last_scan_ns > timeout_ns:
-            return Cycle(now_ns, STALE_SCAN, zero, odom_stamp_ns=odom_ns)
-        swept = self._swept_path(odom_ns)
+        fresh = self.gate.freshness(now_ns, self.last_scan_ns)
+        if fresh.status is not None:
+            return Cycle(now_ns, fresh.status, zero, odom_stamp_ns=fresh.odom_ns)
+        odom_ns, odom_pose = fresh.odom_ns, fresh.pose
+        swept = self.goal_state.sweep(self.odom, odom_ns)  # also without a goal: the next test starts here
         if self.goal is None:
             return Cycle(now_ns, NO_GOAL, zero, odom_stamp_ns=odom_ns, pose=odom_pose)
         costmap = self.map.costmap()
         distance = float(np.hypot(*(odom_pose[:2] - self.goal)))
-        if self.reached or path_distance(self.goal, swept) <= self.settings.cost.goal_radius:
-            self.reached = True
+        if self.goal_state.arrived(swept, self.settings.cost.goal_radius):
             return Cycle(now_ns, REACHED, zero, goal_distance=distance, odom_stamp_ns=odom_ns,
                          pose=odom_pose, clearance=clearance(costmap, odom_pose), costmap=costmap)
         pose = odom_pose
         if nav.latency_compensation:
             pose = self._predict(odom_pose, (now_ns - odom_ns) * 1e-9)
-        goal_status = self._goal_status(costmap)
+        status_of_goal = goal_status(self.goal, costmap)
         no_progress = self._check_progress(now_ns, distance)
         self.controller.set_command_in_effect(self.stage.previous)
         plan = self.controller.step(pose, costmap, self.goal)
@@ -445,8 +402,8 @@ class Navigator:
             status = {"wait": NO_SOLUTION, "reverse": RECOVERING, "stuck": STUCK}[action.kind]
             return Cycle(now_ns, status, action.command, rollouts=plan.rollouts, best_cost=plan.cost,
                          goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
-                         pose=pose, plan=plan, costmap=costmap, goal_status=goal_status,
-                     no_progress=no_progress)
+                         pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
+                         no_progress=no_progress)
         self.recovery.solved()
         if nav.goal_approach and self.settings.vehicle.actuator_limits:
             # The cost stops counting at the goal region, so plans arrive at full speed; cap the
@@ -455,38 +412,19 @@ class Navigator:
             command = np.array([min(command[0], cap), command[1]])
         return Cycle(now_ns, DRIVING, command, rollouts=plan.rollouts, best_cost=plan.cost,
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
-                     pose=pose, plan=plan, costmap=costmap, goal_status=goal_status,
+                     pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                      no_progress=no_progress)
 
     def _check_progress(self, now_ns: int, distance: float) -> bool:
-        """The progress checker's verdict; its reaction: the controller samples wider meanwhile."""
+        """The progress checker's verdict; its reaction: the controller samples wider (and, with
+        switch_to_geodesic, uses the geodesic cost-to-go) meanwhile."""
         was = self.progress.stalled
         stalled = self.progress.update(now_ns, distance)
         if stalled and not was:
             self._faults.append(self.progress.describe())
-        self.controller.noise_std = np.asarray(self.controller.config.noise_std, float) * self.progress.noise_scale
-        cost = self.settings.cost
-        if self.progress.use_geodesic and cost.goal_distance != "geodesic":
-            cost = replace(cost, goal_distance="geodesic")
-        self.controller.cost_config = cost
+        geodesic = self.progress.use_geodesic and self.settings.cost.goal_distance != "geodesic"
+        self.controller.set_progress_boost(self.progress.noise_scale, geodesic)
         return stalled
-
-    @property
-    def no_progress_events(self) -> int:
-        return self.progress.events
-
-    def _swept_path(self, odom_ns: int) -> np.ndarray:
-        """The odometry poses since the goal test last ran, inside the current track only."""
-        checked, self._goal_checked = self._goal_checked, (self.odom.track, odom_ns)
-        if checked is None or checked[0] != self.odom.track:
-            return self.odom.path_since(self.odom.track_start_ns)  # this track's poses so far
-        return self.odom.path_since(checked[1])
-
-    def _goal_status(self, costmap: Costmap) -> str:
-        x0, x1, y0, y1 = costmap.extent
-        if not (x0 <= self.goal[0] < x1 and y0 <= self.goal[1] < y1):
-            return GOAL_OUTSIDE  # unknown there: the controller heads for it through what is mapped
-        return GOAL_IN_OBSTACLE if costmap.point_cost(self.goal[0], self.goal[1]) >= 1.0 else GOAL_OK
 
     def _no_solution(self, plan: Plan, costmap: Costmap) -> str | None:
         """Why the plan must not be driven (None: it may)."""
@@ -503,67 +441,6 @@ class Navigator:
                         f" s ahead (cost {plan.cost:.4g})")
         return None
 
-    # -- helpers ----------------------------------------------------------------------------------
-    def _fuse_scans(self, now_ns: int) -> int:
-        """Fuse queued scans in stamp order, each at the newest odometry not after its stamp.
-        A refused scan is counted and named in the cycle's faults; staleness guards the rest."""
-        fused = 0
-        mount = self.settings.navigator.lidar_mount
-        if len(self._scans) > _MAX_SCANS_PER_CYCLE:  # keep the newest arrivals
-            skipped = len(self._scans) - _MAX_SCANS_PER_CYCLE
-            self.dropped_scans += skipped
-            self._faults.append(f"{skipped} scans skipped: more than {_MAX_SCANS_PER_CYCLE} arrived in one cycle")
-            del self._scans[:skipped]
-        queued, self._scans = self._scans, []  # taken whatever happens: a bad scan must not stick
-        for stamp, scan in sorted(queued, key=lambda s: s[0]):
-            reason = self._scan_problem(stamp, scan, now_ns)
-            pose = self._pose_at(stamp) if reason is None else None
-            if reason is None and pose is None:
-                pending = self.odom.jump_pending_since is not None
-                reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp")
-            if reason is None:
-                try:
-                    stats = self.map.update(pose, scan.ranges, scan.angle_min, scan.angle_increment,
-                                            scan.range_min, scan.range_max, scan.mount or mount)
-                except ValueError as exc:  # malformed header
-                    reason = f"scan refused: {exc}"
-            if reason is not None:
-                self.dropped_scans += 1
-                self._faults.append(reason)
-                continue
-            self.invalid_beams += stats.invalid
-            if stats.hits + stats.no_return == 0:  # nothing learnt: must not keep the scan "fresh"
-                self.empty_scans += 1
-                self._faults.append(f"scan without a valid beam ({stats.beams} beams)")
-                continue
-            self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
-            fused += 1
-        return fused
-
-    def _scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:
-        n = np.asarray(scan.ranges).size
-        if n == 0:
-            return "scan refused: empty ranges"
-        if n > _MAX_BEAMS:
-            return f"scan refused: {n} beams (more than {_MAX_BEAMS})"
-        if not (math.isfinite(scan.angle_increment) and scan.angle_increment > 0):
-            return f"scan refused: angle_increment={scan.angle_increment!r} must be > 0"
-        if math.isfinite(scan.angle_max) and math.isfinite(scan.angle_min):
-            expected = round((scan.angle_max - scan.angle_min) / scan.angle_increment) + 1
-            if abs(n - expected) > 1:  # drivers differ by one on whether angle_max is included
-                return f"scan refused: {n} ranges but the angles give {expected} beams"
-        if stamp > now_ns + _MAX_CLOCK_SKEW_NS:
-            return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
-        if now_ns - stamp > int(self.settings.navigator.stale_timeout * 1e9):
-            return f"scan refused: {(now_ns - stamp) * 1e-9:.3f} s old (stale_timeout {self.settings.navigator.stale_timeout} s)"
-        return None
-
-    def _pose_at(self, stamp_ns: int) -> np.ndarray | None:
-        """The pose at a scan's stamp, interpolated in the odometry history; the newest pose is
-        held for stamps after it (until stale), the first one for scans just before it."""
-        nav = self.settings.navigator
-        return self.odom.pose_at(stamp_ns, hold_ns=int(nav.stale_timeout * 1e9), slack_ns=int(nav.period * 1e9))
-
     def _predict(self, pose: np.ndarray, latency_s: float) -> np.ndarray:
         """Advance ``pose`` by the command in force since the odometry stamp."""
         latency_s = min(max(latency_s, 0.0), self.settings.navigator.stale_timeout)
@@ -576,6 +453,7 @@ class Navigator:
             pose = model.step(pose, command)
         return pose
 
+    # -- settings ---------------------------------------------------------------------------------
     def _apply_pending(self) -> None:
         new, self._pending = self._pending, None
         if new is None or new == self.settings:
@@ -595,9 +473,13 @@ class Navigator:
             if new.local_map == old.local_map:  # same grid: keep the evidence, new footprint
                 fresh.log_odds, fresh.origin_cell = self.map.log_odds, self.map.origin_cell
             self.map = fresh
-        self.odom.configure(new.track)
+        self.gate.configure(self._gate_config(new))
         self.progress.config = new.navigator.progress
         self.settings = new
+
+    @staticmethod
+    def _gate_config(settings: NavigatorSettings) -> GateConfig:
+        return GateConfig(settings.track, settings.navigator.stale_timeout, settings.navigator.period)
 
     @staticmethod
     def _make_stage(settings: NavigatorSettings) -> CommandStage:

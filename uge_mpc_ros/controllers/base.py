@@ -230,6 +230,24 @@ class Controller(ABC):
             info=info,
         )
 
+    def set_progress_boost(self, noise_gain: float = 1.0, geodesic: bool = False) -> None:
+        """The navigator's reaction to no progress (progress.py): sampling noise x ``noise_gain``
+        and, with ``geodesic``, the geodesic cost-to-go. State changes only when the boost does;
+        (1, False) restores the noise and cost the controller had before the first boost, exactly."""
+        from dataclasses import replace
+
+        boost = (float(noise_gain), bool(geodesic))
+        if not (math.isfinite(boost[0]) and boost[0] > 0):
+            raise ValueError(f"noise_gain={noise_gain!r} must be a positive number")
+        if boost == getattr(self, "_progress_boost", (1.0, False)):
+            return
+        if not hasattr(self, "_unboosted"):  # saved at the first boost
+            self._unboosted = (self.noise_std.copy(), self.cost_config)
+        noise, cost = self._unboosted
+        self.noise_std = noise * boost[0] if boost[0] != 1.0 else noise.copy()
+        self.cost_config = replace(cost, goal_distance="geodesic") if geodesic else cost
+        self._progress_boost = boost
+
 
 def _shifted(sequence: np.ndarray) -> np.ndarray:
     """Drop the first control along axis -2 and repeat the last one."""

@@ -1,0 +1,215 @@
+"""The input gate: which odometry and scans a cycle may use, and why the rest is refused.
+
+It owns the odometry tracker (``odometry.py``: tracks, gaps, jumps, the pose history), the
+odometry frame, the odometry held back for the next cycle and the scan queue. It never reads a
+clock: stamps are compared with the cycle time the navigator passes in. A stamp from further
+ahead than the clock-skew allowance would keep stale data "fresh", so it is refused; odometry
+stamped after the last cycle time + period + skew waits for the next cycle (where the time is
+known) instead of entering the track, as a far-future stamp must not end the track as a "gap".
+Every refusal is counted and appended to the ``faults`` list it shares with the navigator
+(the cycle reports them in arrival order).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Iterator
+
+import numpy as np
+
+from .frames import PlanarMount
+from .odometry import OdometryTracker, TrackConfig
+
+MAX_CLOCK_SKEW_NS = 200_000_000
+MAX_DEFERRED_ODOM = 64
+MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
+MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
+
+# The cycle statuses the gate decides (navigator.py has the rest).
+WAITING, STALE_ODOM, STALE_SCAN = "waiting", "stale_odom", "stale_scan"
+
+
+@dataclass(frozen=True)
+class Scan:
+    """The fields of a sensor_msgs/LaserScan the map needs (ranges in m, inf = no return)."""
+
+    ranges: np.ndarray
+    angle_min: float
+    angle_increment: float
+    range_min: float
+    range_max: float
+    angle_max: float = math.nan  # when known, the beam count must agree with the angles
+    mount: PlanarMount | None = None  # the LiDAR in the base frame (from TF); None: the configured one
+
+
+@dataclass(frozen=True)
+class GateConfig:
+    track: TrackConfig  # the odometry tracker's gap and jump limits
+    stale_timeout: float  # s: older data may not be planned from
+    period: float  # s: the control period
+
+    @property
+    def stale_ns(self) -> int:
+        return int(self.stale_timeout * 1e9)
+
+    @property
+    def period_ns(self) -> int:
+        return int(self.period * 1e9)
+
+
+@dataclass(frozen=True)
+class Freshness:
+    """The newest odometry a cycle may plan from (``status`` None), or the status that stops it."""
+
+    status: str | None
+    odom_ns: int = -1
+    pose: np.ndarray | None = None
+
+
+Queued = tuple[int, Scan]
+Admitted = tuple[int, Scan, np.ndarray]  # (stamp, scan, the base pose at its stamp)
+
+
+class InputGate:
+    """Odometry and scans in; per cycle, the admitted scans with their poses and the fresh pose."""
+
+    def __init__(self, config: GateConfig, faults: list[str], on_new_track: Callable[[], None]) -> None:
+        self.config = config
+        self.faults = faults
+        self._on_new_track = on_new_track  # a gap or a confirmed jump: the navigator voids its state
+        self.odom = OdometryTracker(config.track)
+        self._deferred: list[tuple[int, np.ndarray]] = []  # odometry stamped beyond _odom_horizon_ns
+        self._odom_horizon_ns: int | None = None  # last cycle + period + skew (None before the first)
+        self._scans: list[Queued] = []
+        self.odom_frame = ""  # the first frame seen; odometry in another frame is refused
+        self.odom_refused = 0
+        self.scans_refused = 0  # flood-capped, bad header, bad stamp, no pose
+        self.tracks_restarted = 0  # odometry gaps and confirmed jumps
+
+    def configure(self, config: GateConfig) -> None:
+        self.config = config
+        self.odom.configure(config.track)
+
+    def reset(self) -> None:
+        """Forget the odometry and the queued scans (the clock jumped back)."""
+        self.odom = OdometryTracker(self.config.track)
+        self._deferred, self._scans = [], []
+
+    # -- odometry ---------------------------------------------------------------------------------
+    def on_odom(self, stamp_ns: int, pose: np.ndarray, frame: str = "") -> str | None:
+        """Take one odometry message; returns why it was refused (None: accepted, or held for
+        the next cycle)."""
+        stamp_ns = int(stamp_ns)
+        pose = np.asarray(pose, dtype=float)
+        if pose.shape != (3,) or not np.isfinite(pose).all():
+            return self._refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
+        if frame and self.odom_frame and frame != self.odom_frame:
+            return self._refuse_odom(f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}")
+        if self._odom_horizon_ns is not None and stamp_ns > self._odom_horizon_ns:
+            if len(self._deferred) >= MAX_DEFERRED_ODOM:
+                return self._refuse_odom(f"odom refused: more than {MAX_DEFERRED_ODOM} messages stamped "
+                                         f"after the last cycle")
+            self._deferred.append((stamp_ns, pose))  # decided at the next cycle, when the time is known
+            return None
+        return self._accept_odom(stamp_ns, pose, frame)
+
+    def _accept_odom(self, stamp_ns: int, pose: np.ndarray, frame: str) -> str | None:
+        verdict = self.odom.accept(stamp_ns, pose)
+        if verdict.refused is not None:
+            return self._refuse_odom(verdict.refused)
+        self.odom_frame = self.odom_frame or frame
+        if verdict.new_track is not None:
+            self.tracks_restarted += 1
+            self.faults.append(verdict.new_track)
+            self._on_new_track()
+        return None
+
+    def _refuse_odom(self, reason: str) -> str:
+        self.odom_refused += 1
+        self.faults.append(reason)
+        return reason
+
+    def begin_cycle(self, now_ns: int) -> None:
+        """At the start of a cycle: the held-back odometry is refused if still in the future,
+        else taken in stamp order; later arrivals are held back beyond now + period + skew."""
+        deferred, self._deferred = sorted(self._deferred, key=lambda d: d[0]), []
+        for stamp, pose in deferred:
+            if stamp > now_ns + MAX_CLOCK_SKEW_NS:
+                self._refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future")
+            else:
+                self._accept_odom(stamp, pose, "")  # the frame was checked at arrival
+        self._odom_horizon_ns = now_ns + self.config.period_ns + MAX_CLOCK_SKEW_NS
+
+    def freshness(self, now_ns: int, last_scan_ns: int) -> Freshness:
+        """The newest odometry, if it and the newest fused scan (``last_scan_ns``, -1: none) are
+        fresh at ``now_ns``. Odometry from beyond the skew is dropped here, where the time is
+        known: it must not keep the odometry "fresh"."""
+        newest = self.odom.newest
+        if newest is not None and newest[0] > now_ns + MAX_CLOCK_SKEW_NS:
+            self.faults.append(f"odom dropped: stamp {(newest[0] - now_ns) * 1e-9:.3f} s in the future")
+            self.odom_refused += self.odom.drop_newer_than(now_ns + MAX_CLOCK_SKEW_NS)
+            newest = self.odom.newest
+        if newest is None or last_scan_ns < 0:
+            return Freshness(WAITING)
+        odom_ns, pose = newest
+        if now_ns - odom_ns > self.config.stale_ns:
+            return Freshness(STALE_ODOM, odom_ns)
+        if now_ns - last_scan_ns > self.config.stale_ns:
+            return Freshness(STALE_SCAN, odom_ns)
+        return Freshness(None, odom_ns, pose.copy())
+
+    # -- scans ------------------------------------------------------------------------------------
+    def on_scan(self, stamp_ns: int, scan: Scan) -> None:
+        """Queue a scan; it is checked at the next cycle, when the time and its pose are known."""
+        self._scans.append((int(stamp_ns), scan))
+
+    def take_scans(self, now_ns: int) -> Iterator[Admitted]:
+        """Empty the queue now, whatever happens next (a scan whose fusion raises must not stick),
+        keeping the newest ``MAX_SCANS_PER_CYCLE``; yields the admitted ones in stamp order with
+        their poses. A refused one is counted and named when the iteration reaches it, so the
+        faults stay in the scans' order."""
+        if len(self._scans) > MAX_SCANS_PER_CYCLE:  # keep the newest arrivals
+            skipped = len(self._scans) - MAX_SCANS_PER_CYCLE
+            self.scans_refused += skipped
+            self.faults.append(f"{skipped} scans skipped: more than {MAX_SCANS_PER_CYCLE} arrived in one cycle")
+            del self._scans[:skipped]
+        queued, self._scans = self._scans, []
+        return self._admit(sorted(queued, key=lambda s: s[0]), now_ns)
+
+    def _admit(self, queued: list[Queued], now_ns: int) -> Iterator[Admitted]:
+        for stamp, scan in queued:
+            reason = self.scan_problem(stamp, scan, now_ns)
+            pose = self.pose_at(stamp) if reason is None else None
+            if reason is None and pose is None:
+                pending = self.odom.jump_pending_since is not None
+                reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp")
+            if reason is not None:
+                self.scans_refused += 1
+                self.faults.append(reason)
+                continue
+            yield stamp, scan, pose
+
+    def scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:
+        """Why a scan's header or stamp is unusable at ``now_ns`` (None: it is usable)."""
+        n = np.asarray(scan.ranges).size
+        if n == 0:
+            return "scan refused: empty ranges"
+        if n > MAX_BEAMS:
+            return f"scan refused: {n} beams (more than {MAX_BEAMS})"
+        if not (math.isfinite(scan.angle_increment) and scan.angle_increment > 0):
+            return f"scan refused: angle_increment={scan.angle_increment!r} must be > 0"
+        if math.isfinite(scan.angle_max) and math.isfinite(scan.angle_min):
+            expected = round((scan.angle_max - scan.angle_min) / scan.angle_increment) + 1
+            if abs(n - expected) > 1:  # drivers differ by one on whether angle_max is included
+                return f"scan refused: {n} ranges but the angles give {expected} beams"
+        if stamp > now_ns + MAX_CLOCK_SKEW_NS:
+            return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
+        if now_ns - stamp > self.config.stale_ns:
+            return f"scan refused: {(now_ns - stamp) * 1e-9:.3f} s old (stale_timeout {self.config.stale_timeout} s)"
+        return None
+
+    def pose_at(self, stamp_ns: int) -> np.ndarray | None:
+        """The pose at a scan's stamp, interpolated in the odometry history; the newest pose is
+        held for stamps after it (until stale), the first one for scans just before it."""
+        return self.odom.pose_at(stamp_ns, hold_ns=self.config.stale_ns, slack_ns=self.config.period_ns)
