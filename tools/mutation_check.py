@@ -28,6 +28,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 NAV = "uge_mpc_ros/navigator.py"
+GATE = "uge_mpc_ros/input_gate.py"
+FUSION = "uge_mpc_ros/scan_fusion.py"
 
 
 @dataclass(frozen=True)
@@ -46,11 +48,11 @@ MUTANTS = [
             ("per = self.separation_iterations * (self.num_particles - 1)",
              "per = self.iterations * (self.num_particles - 1)")),
            "no-separation ablation books the K x (N-1) x M candidates it never rolls out"),
-    Mutant("S2", NAV, (("del self._scans[:skipped]", "del self._scans[_MAX_SCANS_PER_CYCLE:]"),),
+    Mutant("S2", GATE, (("del self._scans[:skipped]", "del self._scans[MAX_SCANS_PER_CYCLE:]"),),
            "scan-flood cap keeps the oldest scans instead of the newest"),
     Mutant("S3", NAV, (("if abs(steps - round(steps)) > 1e-6:", "if abs(steps - round(steps)) > 0.5:"),),
            "a control period that is not a whole number of model steps is accepted"),
-    Mutant("S4", NAV, (("self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))",
+    Mutant("S4", FUSION, (("self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))",
                         "self.last_scan_ns = max(self.last_scan_ns, stamp)"),),
            "a scan stamped ahead of the clock (within the skew) extends freshness"),
     Mutant("S5", "uge_mpc_ros/controllers/uge.py",
@@ -60,8 +62,8 @@ MUTANTS = [
     Mutant("S6", NAV, (("command = self.stage.previous  # what was published last",
                         "command = self.controller.command_in_effect  # what was published last"),),
            "latency prediction uses the controller's last plan command, not the published one"),
-    Mutant("S7", NAV, (("queued, self._scans = self._scans, []", "queued = list(self._scans)"),
-                       ("            fused += 1\n        return fused", "            fused += 1\n        self._scans = []\n        return fused")),
+    Mutant("S7", GATE, (("queued, self._scans = self._scans, []", "queued = list(self._scans)"),
+                        ("            yield stamp, scan, pose\n", "            yield stamp, scan, pose\n        self._scans = []\n")),
            "a scan whose fusion raises stays queued (every later cycle raises)"),
     # -- further plausible single-line bugs ----------------------------------------------------
     Mutant("M1", NAV, (("for _ in range(self.settings.shifts_per_cycle - 1):",
@@ -117,7 +119,7 @@ MUTANTS = [
            (("behind = np.where(pv + decel_dv > 0, accel_dv * (1.0 + pv / decel_dv), pv + decel_dv)",
              "behind = np.where(pv + decel_dv > 0, accel_dv * (1.0 - pv / decel_dv), pv + decel_dv)"),),
            "numpy speed bounds: sign in the reverse-to-forward crossing"),
-    Mutant("M16", NAV, (("if stamp > now_ns + _MAX_CLOCK_SKEW_NS:\n                self._refuse_odom",
+    Mutant("M16", GATE, (("if stamp > now_ns + MAX_CLOCK_SKEW_NS:\n                self._refuse_odom",
                          "if stamp > now_ns:\n                self._refuse_odom"),),
            "deferred odometry refused without the clock-skew allowance"),
     Mutant("M17", "uge_mpc_ros/controllers/uge.py",
