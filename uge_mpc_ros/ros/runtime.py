@@ -74,13 +74,7 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
         print(f"[{name}] cannot start: invalid parameter{_params_files(args)}: {_first_line(exc)}", file=sys.stderr)
         code = 2
     finally:
-        if executor is not None:
-            # rclpy 7.1's shutdown does not wait for callbacks running in a MultiThreadedExecutor's
-            # pool, and those trigger the executor's guard condition when done: let them finish
-            # before the executor and then the node's handles are destroyed.
-            pool = getattr(executor, "_executor", None)
-            if pool is not None:
-                pool.shutdown(wait=True)
+        if executor is not None:  # single-threaded: no callback is running while we are here
             executor.shutdown(timeout_sec=5.0)
         if node is not None:
             shutdown = getattr(node, "shutdown", None)
