@@ -61,6 +61,17 @@ def test_a_scan_without_a_valid_beam_is_counted_and_does_not_count_as_fresh():
     assert faults == ["scan without a valid beam (360 beams)"]
 
 
+def test_a_scan_of_only_no_returns_is_fused_and_fresh():
+    """Open space (every beam inf) clears the map along the beams: it is evidence, not an empty scan."""
+    faults: list[str] = []
+    fusion, m = ScanFusion(faults), local_map()
+    m.update(np.zeros(3), scan(marker=2.0).ranges, -math.pi, INC, 0.1, 10.0, MOUNT)  # a wall 2 m ahead
+    before = float(m.log_odds.sum())
+    assert fusion.fuse([(0, scan(np.full(360, np.inf)), np.zeros(3))], 10 * MS, m, MOUNT) == 1
+    assert fusion.last_scan_ns == 0 and fusion.empty_scans == 0 and faults == []
+    assert float(m.log_odds.sum()) < before  # cleared
+
+
 def test_a_header_the_map_rejects_is_refused_and_the_next_scan_fuses():
     faults: list[str] = []
     fusion = ScanFusion(faults)
