@@ -32,7 +32,9 @@
       # it a warm start broken by a newly mapped obstacle is replaced by a far particle (a U-turn)
       # and the truck drives full circles: truck + geodesic, budget 512, Table II worlds 20 runs
       # each: 40/100 runs with a loop -> 2/100, success 0.92 -> 0.98, SPL 0.74 -> 0.89; generated
-      # test worlds: 0.82 -> 0.98 (docs/algorithms-notes.md, "Loops"). No step-time cost.
+      # test worlds: 0.82 -> 0.97 (docs/algorithms-notes.md, "Loops"). No step-time cost.
+      # Only with cost.goal_distance: geodesic. With the straight-line cost use best: there
+      # escaping a cup needs the far particle (paper setting: 0.82 with best, 0.70 with this).
       refine: best_and_nominal
     vehicle:
       wheelbase: 0.5
