@@ -11,24 +11,34 @@ through the costmap (cost_to_go.py); the goal test is always the straight line.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import cost_to_go
 from .costmap import Costmap
+from .param_meta import param
 
 GOAL_DISTANCES = ("euclidean", "geodesic")
 
 
 @dataclass(frozen=True)
 class CostConfig:
-    lambda_obs: float = 1e3  # MPC setting; trajectory optimisation uses 50
-    lambda_dist: float = 10.0
-    lambda_u: float = 0.0  # action regulariser, 0 in the paper's experiments
-    c_collided: float = 1e3
-    goal_radius: float = 0.25
-    goal_distance: str = "euclidean"  # the paper's; "geodesic": cost-to-go around obstacles
+    # MPC setting; trajectory optimisation uses 50
+    lambda_obs: float = field(default=1e3, metadata=param(
+        "weight of the obstacle cost (MPC: 1e3)", range=(0.0, 1000000000.0)))
+    lambda_dist: float = field(default=10.0, metadata=param(
+        "weight of the distance to the goal", unit="1/m", range=(0.0, 1000000000.0)))
+    # action regulariser, 0 in the paper's experiments
+    lambda_u: float = field(default=0.0, metadata=param(
+        "weight of the control-rate regulariser", range=(0.0, 1000000000.0)))
+    c_collided: float = field(default=1e3, metadata=param(
+        "obstacle cost of a collided state (latched)", range=(0.0, 1000000000.0)))
+    goal_radius: float = field(default=0.25, metadata=param(
+        "goal reached within this distance (m)", unit="m", range=(0.001, 100.0), name="goal_radius"))
+    goal_distance: str = field(default="euclidean", metadata=param(
+        "distance to the goal in the cost: 'euclidean' (the paper's) or 'geodesic' (cost-to-go through the local "
+        "costmap)", choices=GOAL_DISTANCES))  # the paper's; "geodesic": cost-to-go around obstacles
 
     def __post_init__(self) -> None:
         for name in ("lambda_obs", "lambda_dist", "lambda_u", "c_collided"):

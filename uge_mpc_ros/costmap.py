@@ -8,7 +8,7 @@ one integer lookup per circle per state, whatever the batch size (samples x step
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
@@ -16,15 +16,22 @@ from scipy import ndimage
 
 from . import kernels
 from .dynamics import VehicleConfig
+from .param_meta import param
 
 
 @dataclass(frozen=True)
 class InflationConfig:
     """How cost decays with clearance (Nav2-style exponential inflation)."""
 
-    inflation_radius: float = 0.6  # clearance (m) beyond which the footprint cost is 0
-    cost_scaling: float = 5.0  # 1/m, decay rate of the cost with clearance
-    inscribed_cost: float = 0.99  # cost at zero clearance; collision itself costs 1.0
+    # clearance (m) beyond which the footprint cost is 0
+    inflation_radius: float = field(default=0.6, metadata=param(
+        "clearance (m) beyond which the footprint cost is 0", unit="m", range=(0.0, 10.0)))
+    # 1/m, decay rate of the cost with clearance
+    cost_scaling: float = field(default=5.0, metadata=param(
+        "decay rate (1/m) of the cost with clearance", unit="1/m", range=(0.0, 100.0)))
+    # cost at zero clearance; collision itself costs 1.0
+    inscribed_cost: float = field(default=0.99, metadata=param(
+        "cost at zero clearance (collision is 1)", range=(0.0, 1.0)))
 
     def __post_init__(self) -> None:
         if not self.inflation_radius >= 0:

@@ -8,11 +8,12 @@ sums: no Python loop over time steps.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import kernels
+from .param_meta import param
 
 
 _RATE_NAMES = ("max_accel", "max_decel", "max_steer_rate", "emergency_decel")
@@ -22,22 +23,38 @@ _RATE_NAMES = ("max_accel", "max_decel", "max_steer_rate", "emergency_decel")
 class VehicleConfig:
     """Geometry and limits of the 1/5-scale truck (all SI units, angles in radians)."""
 
-    wheelbase: float = 0.50
-    length: float = 0.80  # footprint rectangle along the heading
-    width: float = 0.50
-    footprint_offset: float = 0.25  # footprint centre ahead of the rear axle (reference point)
-    v_min: float = 0.0
-    v_max: float = 4.0
-    max_steer: float = math.radians(30.0)
-    allow_reverse: bool = False
+    wheelbase: float = field(default=0.50, metadata=param(
+        "wheelbase L (m); yaw rate = v tan(delta) / L", unit="m", range=(0.01, 10.0)))
+    # footprint rectangle along the heading
+    length: float = field(default=0.80, metadata=param("footprint length (m)", unit="m", range=(0.01, 20.0)))
+    width: float = field(default=0.50, metadata=param("footprint width (m)", unit="m", range=(0.01, 10.0)))
+    # footprint centre ahead of the rear axle (reference point)
+    footprint_offset: float = field(default=0.25, metadata=param(
+        "footprint centre ahead of the rear axle (m)", unit="m", range=(-10.0, 10.0)))
+    v_min: float = field(default=0.0, metadata=param(
+        "lowest commanded speed (m/s); < 0 needs allow_reverse", unit="m/s", range=(-20.0, 20.0)))
+    v_max: float = field(default=4.0, metadata=param(
+        "highest commanded speed (m/s)", unit="m/s", range=(0.01, 20.0)))
+    max_steer: float = field(default=math.radians(30.0), metadata=param(
+        "steering limit (rad)", unit="rad", range=(0.01, 1.5)))
+    allow_reverse: bool = field(default=False, metadata=param("allow negative speeds"))
     # Actuator limits of the ESC and steering servo (see actuator.py). Defaults: a 1/5-scale
     # truck reaches 4 m/s in ~1.3 s and brakes from it in 1 s on tarmac; a standard servo turns
     # lock to lock (60 deg) in ~0.35 s, derated to 3 rad/s for the load of the front axle.
-    max_accel: float = 3.0  # m/s^2, |v| growing
-    max_decel: float = 4.0  # m/s^2, |v| shrinking (ordinary stops)
-    max_steer_rate: float = 3.0  # rad/s
-    emergency_decel: float = 8.0  # m/s^2, used only by the collision monitor and the e-stop
-    actuator_limits: bool = True  # False: the paper's ideal actuator (commands change instantly)
+    # m/s^2, |v| growing
+    max_accel: float = field(default=3.0, metadata=param(
+        "ESC: largest speed increase (m/s^2); every plan and command obeys it", unit="m/s^2", range=(0.001, 100.0)))
+    # m/s^2, |v| shrinking (ordinary stops)
+    max_decel: float = field(default=4.0, metadata=param(
+        "ESC: largest speed decrease of ordinary stops and plans (m/s^2)", unit="m/s^2", range=(0.001, 100.0)))
+    max_steer_rate: float = field(default=3.0, metadata=param(
+        "steering servo: largest steering rate (rad/s)", unit="rad/s", range=(0.001, 100.0)))  # rad/s
+    emergency_decel: float = field(default=8.0, metadata=param(
+        "braking of the collision monitor and the e-stop only (m/s^2), >= max_decel", unit="m/s^2",
+        range=(0.001, 100.0)))  # m/s^2, used only by the collision monitor and the e-stop
+    # False: the paper's ideal actuator (commands change instantly)
+    actuator_limits: bool = field(default=True, metadata=param(
+        "apply the rate limits (False: the paper's ideal actuator; never on a vehicle)"))
 
     def __post_init__(self) -> None:
         checks = {

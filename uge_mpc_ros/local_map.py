@@ -9,26 +9,33 @@ forgotten and new ones start unknown, which the controller treats as free.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .costmap import CircleFootprint, Costmap, InflationConfig
 from .dynamics import VehicleConfig
 from .frames import PlanarMount
+from .param_meta import group, param
 
 
 @dataclass(frozen=True)
 class LocalMapConfig:
-    size: float = 20.0  # window edge (m); the LiDAR sees 10 m, so +-10 m around the robot
-    resolution: float = 0.1
-    hit_log_odds: float = 0.9
-    miss_log_odds: float = -0.4
-    min_log_odds: float = -2.0
-    max_log_odds: float = 3.5
-    occupied_log_odds: float = 0.5  # a cell is an obstacle above this evidence
-    clear_on_no_return: bool = True  # an inf range clears its ray up to range_max
-    inflation: InflationConfig = InflationConfig()
+    # window edge (m); the LiDAR sees 10 m, so +-10 m around the robot
+    size: float = field(default=20.0, metadata=param(
+        "edge of the robot-centred window (m)", unit="m", range=(1.0, 200.0)))
+    resolution: float = field(default=0.1, metadata=param("cell size (m)", unit="m", range=(0.01, 1.0)))
+    hit_log_odds: float = field(default=0.9, metadata=param("log-odds added for a return", range=(0.001, 10.0)))
+    miss_log_odds: float = field(default=-0.4, metadata=param(
+        "log-odds added along a ray (negative)", range=(-10.0, -0.001)))
+    min_log_odds: float = field(default=-2.0, metadata=param("lower clamp of the evidence", range=(-100.0, 0.0)))
+    max_log_odds: float = field(default=3.5, metadata=param("upper clamp of the evidence", range=(0.0, 100.0)))
+    # a cell is an obstacle above this evidence
+    occupied_log_odds: float = field(default=0.5, metadata=param(
+        "evidence above which a cell is an obstacle", range=(-100.0, 100.0)))
+    clear_on_no_return: bool = field(default=True, metadata=param(
+        "a beam without return clears its ray up to range_max"))  # an inf range clears its ray up to range_max
+    inflation: InflationConfig = field(default=InflationConfig(), metadata=group(""))
 
     def __post_init__(self) -> None:
         if not (self.resolution > 0 and self.size >= 4 * self.resolution):

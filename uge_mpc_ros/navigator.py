@@ -28,6 +28,8 @@ from .local_map import LocalMapConfig, RollingCostmap
 from .odometry import OdometryTracker, TrackConfig, path_distance, wrap
 from .progress import ProgressChecker, ProgressConfig
 from .recovery import Recovery, RecoveryConfig
+from .controllers import methods
+from .param_meta import group, param
 
 # Cycle status values (published in diagnostics; replay compares them).
 DRIVING, REACHED, NO_GOAL, WAITING, STALE_ODOM, STALE_SCAN, NO_SOLUTION, ERROR, E_STOP = (
@@ -50,34 +52,62 @@ _NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than dri
 
 @dataclass(frozen=True)
 class NavigatorConfig:
-    control_rate: float = 10.0  # Hz; the controller's model dt may be shorter
-    stale_timeout: float = 0.5  # s without fresh odometry or scans -> zero command
-    latency_compensation: bool = True  # predict the pose from the odometry stamp to the cycle time
-    lidar_offset: float = 0.25  # m, LiDAR ahead of the rear axle along the heading
+    # Hz; the controller's model dt may be shorter
+    control_rate: float = field(default=10.0, metadata=param(
+        "control cycles per second (Hz); a change restarts the timer; the period (the time a command is held) must "
+        "not exceed stale_timeout nor safety_time when > 0", unit="Hz", range=(2.0, 100.0), rebuild=True))
+    # s without fresh odometry or scans -> zero command
+    stale_timeout: float = field(default=0.5, metadata=param(
+        "odometry or scans older than this (s) give a zero command", unit="s", range=(0.01, 10.0)))
+    # predict the pose from the odometry stamp to the cycle time
+    latency_compensation: bool = field(default=True, metadata=param(
+        "predict the pose from the odometry stamp to the cycle time"))
+    lidar_offset: float = field(default=0.25, metadata=param(
+        "LiDAR ahead of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
+        range=(-10.0, 10.0)))  # m, LiDAR ahead of the rear axle along the heading
     # The rest of the LiDAR mount (the fallback when no TF is published; see frames.PlanarMount).
-    lidar_y: float = 0.0
-    lidar_yaw: float = 0.0
-    lidar_upside_down: bool = False
+    lidar_y: float = field(default=0.0, metadata=param(
+        "LiDAR left of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
+        range=(-10.0, 10.0)))
+    lidar_yaw: float = field(default=0.0, metadata=param(
+        "LiDAR heading in the base frame (rad); used only while TF gives no valid base -> laser", unit="rad",
+        range=(-6.3, 6.3)))
+    lidar_upside_down: bool = field(default=False, metadata=param(
+        "LiDAR mounted upside down (mirrored beams); used only while TF gives no valid base -> laser"))
     # Collision monitor (command_stage.py): the command, held this long (the reaction time) and
     # then braked at vehicle.emergency_decel, must keep the footprint off the mapped obstacles,
     # else the vehicle brakes at emergency_decel. 0 = off.
-    safety_time: float = 0.0
+    safety_time: float = field(default=0.0, metadata=param(
+        "collision monitor: brake at emergency_decel if the command held this long (s), then braked to a stop, "
+        "hits a mapped obstacle; 0 = off", unit="s", range=(0.0, 5.0)))
     # Approach: the speed toward the goal never exceeds what max_decel can stop at the goal
     # (sqrt(2 a d)); off with the ideal actuator (nothing is rate limited there).
-    goal_approach: bool = True
+    goal_approach: bool = field(default=True, metadata=param(
+        "cap the speed at sqrt(2 max_decel d) so that a stop ends at the goal"))
     # A goal that moves less than this (position and, when both have one, heading) is the same
     # goal: the controller keeps its warm start and the reached latch (re-published goals).
-    goal_tolerance: float = 0.05  # m
-    goal_yaw_tolerance: float = math.radians(5.0)  # rad
-    odom_history: float = 2.0  # s of odometry kept to look up the pose of each scan
+    goal_tolerance: float = field(default=0.05, metadata=param(
+        "a goal moved less than this (m) is the same goal (goal in force and reached latch kept)", unit="m",
+        range=(0.0, 10.0)))  # m
+    goal_yaw_tolerance: float = field(default=math.radians(5.0), metadata=param(
+        "a /goal_pose turned less than this (rad) is the same goal", unit="rad", range=(0.0, 3.14159)))  # rad
+    # s of odometry kept to look up the pose of each scan
+    odom_history: float = field(default=2.0, metadata=param(
+        "odometry kept (s) to look up the pose of each scan; >= stale_timeout", unit="s", range=(0.01, 60.0)))
     # Persistent no_solution: back up (if the vehicle may) or report "stuck" (recovery.py).
-    recovery_after: float = 1.0  # s of consecutive no_solution; 0 = never recover
-    recovery_time: float = 1.0  # s of backing up per attempt
-    recovery_speed: float = 0.3  # m/s backwards
-    recovery_attempts: int = 2  # per goal
+    # s of consecutive no_solution; 0 = never recover
+    recovery_after: float = field(default=1.0, metadata=param(
+        "s of persistent no_solution before backing up (or 'stuck'); 0 = never", unit="s", range=(0.0, 60.0)))
+    # s of backing up per attempt
+    recovery_time: float = field(default=1.0, metadata=param(
+        "s of backing up per recovery (needs vehicle.allow_reverse)", unit="s", range=(0.01, 10.0)))
+    recovery_speed: float = field(default=0.3, metadata=param(
+        "backing-up speed of a recovery (m/s)", unit="m/s", range=(0.01, 5.0)))  # m/s backwards
+    recovery_attempts: int = field(default=2, metadata=param(
+        "recoveries per goal before the status is 'stuck'", range=(0, 100)))  # per goal
     # Progress checker (progress.py): distance to the goal not reduced by required_distance in
     # time_allowance -> no_progress in diagnostics, sampling noise x explore_gain meanwhile.
-    progress: ProgressConfig = ProgressConfig()
+    progress: ProgressConfig = field(default=ProgressConfig(), metadata=group("progress."))
 
     def __post_init__(self) -> None:
         if not (0.1 <= self.control_rate <= 100.0):
@@ -123,12 +153,14 @@ class NavigatorConfig:
 class NavigatorSettings:
     """Everything a navigator is configured by; ROS parameters map onto these fields."""
 
-    method: str = "uge"
-    controller: SamplerConfig = field(default_factory=lambda: make_config("uge"))
-    vehicle: VehicleConfig = VehicleConfig()
-    cost: CostConfig = CostConfig()
-    local_map: LocalMapConfig = LocalMapConfig()
-    navigator: NavigatorConfig = NavigatorConfig()
+    method: str = field(default="uge", metadata=param(
+        "controller: one of {choices}", choices=methods, rebuild=True))
+    controller: SamplerConfig = field(default_factory=lambda: make_config("uge"), metadata=group(
+        "", rebuild=True, per_method=True))
+    vehicle: VehicleConfig = field(default=VehicleConfig(), metadata=group("vehicle.", rebuild=True))
+    cost: CostConfig = field(default=CostConfig(), metadata=group("cost.", rebuild=True))
+    local_map: LocalMapConfig = field(default=LocalMapConfig(), metadata=group("local_map."))
+    navigator: NavigatorConfig = field(default=NavigatorConfig(), metadata=group(""))
 
     def __post_init__(self) -> None:
         expected = type(make_config(self.method))  # also rejects an unknown method

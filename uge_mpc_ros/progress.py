@@ -21,17 +21,26 @@ for good; switching back at the first progress would lead it back into the trap)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+from .param_meta import param
 
 
 @dataclass(frozen=True)
 class ProgressConfig:
-    required_distance: float = 0.5  # m the distance to the goal must fall by ...
-    time_allowance: float = 10.0  # ... within this many seconds, else no_progress
+    required_distance: float = field(default=0.5, metadata=param(
+        "progress checker: the distance to the goal (straight line) must fall by this (m) ...", unit="m",
+        range=(0.001, 100.0)))  # m the distance to the goal must fall by ...
+    # ... within this many seconds, else no_progress
+    time_allowance: float = field(default=10.0, metadata=param(
+        "... within this time (s), else the cycle reports no_progress", unit="s", range=(0.1, 600.0)))
     # Sampling noise x this while no_progress holds (1 = no reaction). Default from the
     # measurement in docs/algorithms-notes.md, "Progress checker".
-    explore_gain: float = 1.0
-    switch_to_geodesic: bool = False
+    explore_gain: float = field(default=1.0, metadata=param(
+        "while no_progress holds, the controller's sampling noise x this (1 = no reaction)", range=(1.0, 10.0)))
+    switch_to_geodesic: bool = field(default=False, metadata=param(
+        "from the first no_progress until the goal changes, the cost uses the geodesic cost-to-go (when "
+        "cost.goal_distance is euclidean)"))
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.required_distance) and 0.0 < self.required_distance <= 100.0):

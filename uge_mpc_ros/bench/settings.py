@@ -5,14 +5,15 @@ The same rule for every method: the paper's structure (16 MoG components, 16 SV-
 MPPI / log-MPPI spend everything on samples), the per-group sample counts filled automatically
 from the budget. UGE keeps the vehicle default's proportions at small budgets (6 particles,
 8 separation iterations, a quarter of the budget as MPPI samples) and 16 particles at >= 2048,
-the budget of the paper's simulation benchmarks. See docs/results.md for the measurements.
+the budget of the paper's simulation benchmarks. Each method's rule is its line in the method
+registry (``controllers.REGISTRY``). See docs/results.md for the measurements.
 """
 
 from __future__ import annotations
 
 from dataclasses import fields
 
-from ..controllers import METHODS, make_config
+from ..controllers import REGISTRY, make_config, method as registered
 
 
 def method_settings(method: str, budget: int, seed: int = 0, overrides: dict | None = None) -> dict:
@@ -23,23 +24,15 @@ def method_settings(method: str, budget: int, seed: int = 0, overrides: dict | N
     (``uge.selection``, ``mppi.include_nominal``) changes that method only. Every other
     setting is the method's config default, which is its reference implementation's
     (docs/algorithms-notes.md)."""
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
+    if method not in REGISTRY:
+        raise ValueError(f"unknown method {method!r}; choose from {', '.join(REGISTRY)}")
     settings: dict = {"sample_budget": int(budget), "seed": int(seed)}
-    if method == "uge":
-        if budget >= 2048:
-            settings.update(num_particles=16, iterations=8, mppi_samples=budget // 4)
-        else:
-            settings.update(num_particles=6, iterations=8, mppi_samples=max(1, round(budget * 126 / 512)))
-    elif method == "mog_mppi":
-        settings.update(num_components=16)
-    elif method == "svmpc":
-        settings.update(num_particles=16)
+    settings.update(registered(method).bench_settings(int(budget)))
     for key, value in (overrides or {}).items():
         target, dot, name = key.partition(".")
         if dot:
-            if target not in METHODS:
-                raise ValueError(f"--set {key}: {target!r} is not a method; choose from {', '.join(METHODS)}")
+            if target not in REGISTRY:
+                raise ValueError(f"--set {key}: {target!r} is not a method; choose from {', '.join(REGISTRY)}")
             if target != method:
                 continue
             key = name

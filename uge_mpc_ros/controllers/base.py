@@ -18,6 +18,7 @@ from ..actuator import ActuatorModel
 from ..cost import CostConfig, CostResult, trajectory_cost
 from ..costmap import Costmap
 from ..dynamics import BicycleModel, VehicleConfig
+from ..param_meta import internal, param, part
 
 NOISE_SPACES = ("control", "rate")
 
@@ -30,22 +31,36 @@ class BudgetError(ValueError):
 class SamplerConfig:
     """Settings every sampling controller has. Subclasses add their own."""
 
-    horizon: int = 80  # control steps (4 s at dt = 0.05)
-    dt: float = 0.05
-    sample_budget: int = 512
-    temperature: float = 1e-3  # lambda of the softmax weights exp(-(J - J_min) / lambda)
-    noise_std: tuple[float, float] = (1.0, math.radians(10.0))  # Sigma_u = diag(std^2)
+    horizon: int = field(default=80, metadata=param(
+        "planning horizon in model steps", unit="steps", range=(2, 400)))  # control steps (4 s at dt = 0.05)
+    dt: float = field(default=0.05, metadata=param(
+        "model time step of the rollouts (s); the control period may be longer", unit="s", range=(0.005, 1.0),
+        name="model_dt"))
+    sample_budget: int = field(default=512, metadata=param(
+        "rollouts the controller may spend per cycle", unit="rollouts", range=(1, 100000)))
+    # lambda of the softmax weights exp(-(J - J_min) / lambda)
+    temperature: float = field(default=1e-3, metadata=param(
+        "softmax temperature lambda of the sample weights", range=(1e-9, 1e6)))
+    # Sigma_u = diag(std^2)
+    noise_std: tuple[float, float] = field(default=(1.0, math.radians(10.0)), metadata=param(
+        "std of the control perturbations [m/s, rad]",
+        parts=(part("noise_std_v", "std of the speed perturbations (m/s)", unit="m/s", range=(1e-6, 20.0)),
+        part("noise_std_steer", "std of the steering perturbations (rad)", unit="rad", range=(1e-6, 1.5)))))
     # The unperturbed sequence is one of the weighted samples. Each method's config sets the
     # default its reference code uses (docs/algorithms-notes.md); UGE-MPC keeps this one.
-    include_nominal: bool = True
-    seed: int = 0
+    include_nominal: bool = field(default=True, metadata=param(
+        "the unperturbed sequence is one of the weighted samples (default: as the method's reference code does)",
+        per_method=True))
+    seed: int = field(default=0, metadata=param(
+        "seed of the controller's random generator (replay reproduces a run from it)", range=(0, 2**31 - 1)))
     # Model steps per control period: the executed command is held that long, so the first
     # hold_steps controls of a plan are equal (actuator.py); the navigator sets it from its rate.
-    hold_steps: int = 2
+    hold_steps: int = field(default=2, metadata=internal("the navigator sets it from control_rate and model_dt"))
     # "control": perturbations i.i.d. per step with std noise_std (then projected onto the
     # actuator limits); "rate": a random walk over the steps whose std reaches noise_std at
     # the end of the horizon (docs/algorithms-notes.md compares the two).
-    noise_space: str = "control"
+    noise_space: str = field(default="control", metadata=param(
+        "perturbations i.i.d. per step ('control') or a random walk ('rate')", choices=NOISE_SPACES))
 
     def __post_init__(self) -> None:
         if not (isinstance(self.horizon, int) and self.horizon >= 2):

@@ -16,12 +16,13 @@ eps = n * exp(z) elementwise, n ~ N(0, Sigma_u), z ~ N(mu_ln, sigma_ln^2). Two w
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .base import SamplerConfig
 from .mppi import Mppi, MppiConfig
+from ..param_meta import param
 
 LOGNORMAL_MODES = ("authors", "textbook")
 
@@ -44,9 +45,14 @@ class LogMppiConfig(MppiConfig):
     # The authors' kernel rolls out one noise-free sample (thread 0 of block 0: du = 0) and
     # averages it with the others: the unperturbed nominal is one of the weighted samples.
     include_nominal: bool = True
-    lognormal: str = "authors"  # "authors" | "textbook": how (mu_ln, sigma_ln) are chosen
-    ln_mean: float = 1.0  # textbook: mean of the log-normal factor exp(z)
-    ln_variance: float = 1.0  # textbook: its variance; NLN variance = Sigma_u * (ln_variance + ln_mean^2)
+    # "authors" | "textbook": how (mu_ln, sigma_ln) are chosen
+    lognormal: str = field(default="authors", metadata=param(
+        "log-normal factor: 'authors' (log-MPPI_ros's effective parameters) or 'textbook'", choices=LOGNORMAL_MODES))
+    # textbook: mean of the log-normal factor exp(z)
+    ln_mean: float = field(default=1.0, metadata=param("mean of the log-normal noise factor", range=(1e-06, 100.0)))
+    # textbook: its variance; NLN variance = Sigma_u * (ln_variance + ln_mean^2)
+    ln_variance: float = field(default=1.0, metadata=param(
+        "variance of the log-normal noise factor", range=(0.0, 100.0)))
 
     def __post_init__(self) -> None:
         if self.lognormal not in LOGNORMAL_MODES:

@@ -10,12 +10,13 @@ instead (the narrow tube issue 10 measured).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..costmap import Costmap
 from .base import Controller, SamplerConfig, _shifted, log_mean_exp, softmax_weights
+from ..param_meta import param
 
 
 MOG_INITS = ("range", "spread")
@@ -26,9 +27,13 @@ class MogMppiConfig(SamplerConfig):
     # Each component is an MPPI update; no reference code was found (docs/algorithms-notes.md),
     # so its samples are all perturbed, as pytorch_mppi and Nav2 do.
     include_nominal: bool = False
-    num_components: int = 16
-    samples_per_component: int = 0  # 0: fill the budget, (budget - 1) // components
-    init: str = "range"  # "range": cover the control range; "spread": N(nominal, Sigma_u) draws
+    num_components: int = field(default=16, metadata=param("mixture components", range=(1, 1000)))
+    # 0: fill the budget, (budget - 1) // components
+    samples_per_component: int = field(default=0, metadata=param(
+        "samples per component; 0 fills the budget", unit="samples", range=(0, 100000)))
+    # "range": cover the control range; "spread": N(nominal, Sigma_u) draws
+    init: str = field(default="range", metadata=param(
+        "initial components: 'range' (cover the control range) or 'spread' (N(nominal, Sigma_u))", choices=MOG_INITS))
 
     @property
     def per_component(self) -> int:

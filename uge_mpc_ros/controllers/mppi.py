@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..costmap import Costmap
 from .base import Controller, SamplerConfig, mppi_update
+from ..param_meta import param
 
 # Trajectories drawn for visualisation: the cheapest few, not all of them.
 DRAWN = 32
@@ -18,7 +19,9 @@ class MppiConfig(SamplerConfig):
     # pytorch_mppi (MPPI._compute_total_cost_batch) and Nav2 (NoiseGenerator::setNoisedControls)
     # perturb every sample; neither averages the unperturbed mean with them.
     include_nominal: bool = False
-    num_samples: int = 0  # 0: the whole budget minus the plan rollout
+    # 0: the whole budget minus the plan rollout
+    num_samples: int = field(default=0, metadata=param(
+        "MPPI samples per cycle; 0 fills the budget", unit="samples", range=(0, 100000)))
 
     @property
     def samples(self) -> int:

@@ -22,13 +22,14 @@ Choices the paper leaves open (documented in docs/algorithms-notes.md):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..costmap import Costmap
 from .base import Controller, SamplerConfig, _shifted, softmax_weights
 from .mog_mppi import best_of_groups, sample_groups, score_groups, spread_around
+from ..param_meta import param
 
 
 SVMPC_PRIORS = ("none", "mixture")
@@ -38,11 +39,19 @@ SVMPC_PRIORS = ("none", "mixture")
 class SvmpcConfig(SamplerConfig):
     # dust's CostLikelihood.sample draws every sample from N(theta_i, Sigma): no unperturbed one.
     include_nominal: bool = False
-    num_particles: int = 16
-    samples_per_particle: int = 0  # 0: fill the budget, (budget - 1 - particles) // particles
-    step_size: float = 1.0  # epsilon of the SVGD update
-    prior: str = "none"  # "none" | "mixture" (Gaussian mixture on the shifted particles)
-    prior_std_scale: float = 1.0  # prior component std = scale * sigma_u
+    num_particles: int = field(default=16, metadata=param(
+        "particles (UGE: including the nominal)", range=(1, 1000)))
+    # 0: fill the budget, (budget - 1 - particles) // particles
+    samples_per_particle: int = field(default=0, metadata=param(
+        "samples per particle; 0 fills the budget", unit="samples", range=(0, 100000)))
+    # epsilon of the SVGD update
+    step_size: float = field(default=1.0, metadata=param("SVGD step size epsilon", range=(0.0, 100.0)))
+    # "none" | "mixture" (Gaussian mixture on the shifted particles)
+    prior: str = field(default="none", metadata=param(
+        "SVGD prior: 'none' or 'mixture' (on the shifted particles)", choices=SVMPC_PRIORS))
+    # prior component std = scale * sigma_u
+    prior_std_scale: float = field(default=1.0, metadata=param(
+        "prior component std as a multiple of the sampling noise", range=(1e-06, 100.0)))
 
     @property
     def per_particle(self) -> int:

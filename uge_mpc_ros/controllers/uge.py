@@ -17,13 +17,14 @@ farthest (summed Euclidean distance of the positions) from the other particles' 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..costmap import Costmap
 from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya, trajectory_covariances
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
+from ..param_meta import param
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
 # initial particles stays well below 1 in float64 over 81 steps (median 0.32), so the score is
@@ -55,18 +56,28 @@ def euclidean_score(c_means: np.ndarray, means: np.ndarray, mask: np.ndarray) ->
 
 @dataclass(frozen=True)
 class UgeConfig(SamplerConfig):
-    num_particles: int = 6  # N, including the nominal
-    iterations: int = 8  # K separation iterations
-    candidates_per_particle: int = 0  # M; 0: the most that fits the budget
-    mppi_samples: int = 126  # L
-    process_noise: tuple[float, float, float] = DEFAULT_Q
-    separation: bool = True  # False: the ablation "UGE without separation"
+    # N, including the nominal
+    num_particles: int = field(default=6, metadata=param("particles (UGE: including the nominal)", range=(1, 1000)))
+    # K separation iterations
+    iterations: int = field(default=8, metadata=param("separation iterations K per cycle", range=(0, 100)))
+    # M; 0: the most that fits the budget
+    candidates_per_particle: int = field(default=0, metadata=param(
+        "candidates per particle and iteration; 0 fits the budget", range=(0, 100000)))
+    mppi_samples: int = field(default=126, metadata=param(
+        "samples of the final MPPI update around the best particle", unit="samples", range=(1, 100000)))  # L
+    process_noise: tuple[float, float, float] = field(default=DEFAULT_Q, metadata=param(
+        "diagonal of the process noise Q [m^2, m^2, rad^2] for the covariances", unit="m^2, m^2, rad^2"))
+    separation: bool = field(default=True, metadata=param(
+        "run the uncertainty-guided separation (False: ablation)"))  # False: the ablation "UGE without separation"
     # Which candidate each particle keeps: "hellinger" (the method), "random" or "euclidean"
     # (equal-budget ablations: the same candidates are rolled out, only the choice differs).
-    selection: str = "hellinger"
+    selection: str = field(default="hellinger", metadata=param(
+        "candidate kept per particle: 'hellinger' (the method), 'random' or 'euclidean' (equal-budget ablations), "
+        "'hellinger_sum' (the ranking before issue 10)", choices=SELECTIONS))
     # Issue 11 item 1: the last cycle's separated particles, shifted, start the next cycle's
     # separation (instead of fresh perturbations of the nominal): exploration that persists.
-    persistent: bool = False
+    persistent: bool = field(default=False, metadata=param(
+        "UGE: the last cycle's separated particles, shifted, start the next separation"))
 
     @property
     def separation_iterations(self) -> int:

@@ -1,0 +1,110 @@
+"""Parameter metadata carried by the config dataclass fields (no ROS).
+
+A config field says what it is as a tunable in its own ``field(metadata=...)``:
+
+    v_max: float = field(default=4.0, metadata=param("highest commanded speed (m/s)", unit="m/s",
+                                                     range=(0.01, 20.0)))
+
+``ros/params.py`` generates the node's parameter table, the ROS descriptors and the offline
+checks from these, and ``uge-mpc param table`` the docs table (docs/parameters.md), so a
+description or a range is written once, next to the field it describes. Three kinds:
+
+* :func:`param`: the field is a parameter named ``<group prefix><field>`` (or ``name``);
+* :func:`group`: the field holds a nested config whose fields are parameters under ``prefix``;
+* :func:`internal`: the field is no parameter (``reason`` says who sets it).
+
+A subclass that redefines a field only to change its default inherits the base field's
+metadata (:func:`meta_of` walks the MRO), so e.g. every method's ``include_nominal`` shares one
+description.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Callable, Union
+
+KEY = "uge_mpc_ros.param"  # the key of the field metadata mapping
+
+
+@dataclass(frozen=True)
+class Param:
+    description: str  # "{choices}" is replaced by the choices, joined by ", "
+    unit: str = ""
+    range: tuple[float, float] | None = None  # inclusive; for int and float fields
+    choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None  # for str fields
+    rebuild: bool | None = None  # a change builds a new controller; None: the group's
+    name: str | None = None  # the parameter's full name when it is not prefix + field name
+    parts: tuple["Param", ...] = ()  # a vector field declared as one scalar parameter per component
+    per_method: bool = False  # a common controller field named "<method>.<field>" (its default differs)
+    read_only: bool = False  # taken at startup (or configure) only
+    doc_default: str | None = None  # the docs table's default when the value depends on the machine
+
+    def __post_init__(self) -> None:
+        if not self.description.strip():
+            raise ValueError("a parameter needs a description")
+        if self.range is not None and not (len(self.range) == 2 and self.range[0] <= self.range[1]):
+            raise ValueError(f"range {self.range!r} must be (low, high) with low <= high")
+        if self.range is not None and self.choices is not None:
+            raise ValueError("a parameter has a range or choices, not both")
+        if any(p.name is None for p in self.parts):
+            raise ValueError("each part of a split parameter needs its own name")
+
+    def choice_list(self) -> tuple[str, ...] | None:
+        return self.choices() if callable(self.choices) else self.choices
+
+    def text(self) -> str:
+        choices = self.choice_list()
+        return self.description.replace("{choices}", ", ".join(choices or ()))
+
+
+@dataclass(frozen=True)
+class Group:
+    prefix: str  # prepended to the nested fields' names ("" keeps them at the top level)
+    rebuild: bool = False  # default of the nested parameters' ``rebuild``
+    per_method: bool = False  # the nested config's type is the selected method's (controllers)
+
+
+@dataclass(frozen=True)
+class Internal:
+    reason: str
+
+
+Meta = Union[Param, Group, Internal]
+
+
+def param(description: str, *, unit: str = "", range: tuple[float, float] | None = None,
+          choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None, rebuild: bool | None = None,
+          name: str | None = None, parts: tuple[Param, ...] = (), per_method: bool = False,
+          read_only: bool = False, doc_default: str | None = None) -> dict:
+    """Metadata of a field that is one parameter (or, with ``parts``, one per component)."""
+    return {KEY: Param(description, unit, None if range is None else tuple(range), choices, rebuild, name,
+                       tuple(parts), per_method, read_only, doc_default)}
+
+
+def part(name: str, description: str, *, unit: str = "", range: tuple[float, float] | None = None) -> Param:
+    """One component of a split vector field (see ``parts``)."""
+    return Param(description, unit, None if range is None else tuple(range), name=name)
+
+
+def group(prefix: str, *, rebuild: bool = False, per_method: bool = False) -> dict:
+    """Metadata of a field holding a nested config."""
+    return {KEY: Group(prefix, rebuild, per_method)}
+
+
+def internal(reason: str) -> dict:
+    """Metadata of a field that is no parameter."""
+    return {KEY: Internal(reason)}
+
+
+def meta_of(cls: type, name: str) -> Meta | None:
+    """The metadata of field ``name`` of dataclass ``cls``, from the nearest class that has it."""
+    for klass in cls.__mro__:
+        own = klass.__dict__.get("__dataclass_fields__", {}).get(name)
+        if own is not None and KEY in own.metadata:
+            return own.metadata[KEY]
+    return None
+
+
+def missing(cls: type) -> list[str]:
+    """Fields of ``cls`` without metadata (for the coverage test)."""
+    return [f.name for f in fields(cls) if meta_of(cls, f.name) is None]
