@@ -15,7 +15,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "trajopt": ("trajopt", "trajectory optimisation of one goal in a world, printed and drawn"),
     "replay": ("replay", "re-run the controller on a bag offline (deterministic), or play it over DDS (--dds)"),
     "record": ("record", "record the closed-loop topics to a bag (ros2 bag record without rosbag2)"),
-    "param": ("param", "list/get/set/describe a node's parameters (ros2 param without the ros2 CLI)"),
+    "param": ("param", "list/get/set/describe a node's parameters (ros2 param without the ros2 CLI); table: the docs table"),
     "latency": ("latency", "time one control step per method and budget (--threads: kernel threads)"),
     "bench": ("bench", "paper benchmarks: 'bench to' (Table I) and 'bench mpc' (Table II)"),
     "worlds": ("worlds", "generate seeded benchmark worlds (feasible ones only): 'worlds generate'"),

@@ -59,7 +59,6 @@ class NavigatorConfig:
     # s without fresh odometry or scans -> zero command
     stale_timeout: float = field(default=0.5, metadata=param(
         "odometry or scans older than this (s) give a zero command", unit="s", range=(0.01, 10.0)))
-    # predict the pose from the odometry stamp to the cycle time
     latency_compensation: bool = field(default=True, metadata=param(
         "predict the pose from the odometry stamp to the cycle time"))
     lidar_offset: float = field(default=0.25, metadata=param(

@@ -1,6 +1,8 @@
 """``uge-mpc param``: ``ros2 param list/get/set/describe`` for machines without the ros2 CLI,
 through the same ``/<node>/*_parameters`` services. A value is read as YAML, as by ros2 param;
-an integer given for a double parameter is taken as a double."""
+an integer given for a double parameter is taken as a double. ``uge-mpc param table`` prints
+the docs table of every parameter (docs/parameters.md), generated offline from the config
+metadata: no node, no DDS."""
 
 from __future__ import annotations
 
@@ -9,8 +11,9 @@ import os
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("verb", choices=("list", "get", "set", "describe"))
-    p.add_argument("node", help="node name, e.g. /uge_mpc_node")
+    p.add_argument("verb", choices=("list", "get", "set", "describe", "table"),
+                   help="table: print the markdown table of the parameters (docs/parameters.md), no node needed")
+    p.add_argument("node", nargs="?", help="node name, e.g. /uge_mpc_node")
     p.add_argument("name", nargs="?", help="parameter name (get, set, describe)")
     p.add_argument("value", nargs="?", help="value for set (YAML: 4.0, true, mppi, [0.1, 0.1, 0.01])")
     p.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the node's services")
@@ -18,6 +21,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.verb == "table":
+        from ..ros.params import markdown_table
+
+        print(markdown_table(), end="")
+        return 0
+    if not args.node:
+        raise ValueError(f"param {args.verb} needs a node name, e.g. /uge_mpc_node")
     import rclpy
     import yaml
     from rcl_interfaces.msg import ParameterType

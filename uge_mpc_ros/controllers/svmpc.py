@@ -39,8 +39,7 @@ SVMPC_PRIORS = ("none", "mixture")
 class SvmpcConfig(SamplerConfig):
     # dust's CostLikelihood.sample draws every sample from N(theta_i, Sigma): no unperturbed one.
     include_nominal: bool = False
-    num_particles: int = field(default=16, metadata=param(
-        "particles (UGE: including the nominal)", range=(1, 1000)))
+    num_particles: int = field(default=16, metadata=param("SVGD particles", range=(1, 1000)))
     # 0: fill the budget, (budget - 1 - particles) // particles
     samples_per_particle: int = field(default=0, metadata=param(
         "samples per particle; 0 fills the budget", unit="samples", range=(0, 100000)))

@@ -95,6 +95,10 @@ def _nested(cls: type, f: Field) -> type:
     return get_type_hints(cls)[f.name]
 
 
+def _where(cls: type) -> str:
+    return f"`{cls.__name__}` ({cls.__module__.replace('.', '/')}.py)"
+
+
 def _common_names() -> set[str]:
     """Controller fields named at the top level (the same parameter whatever the method)."""
     return {f.name for f in fields(SamplerConfig)
@@ -125,7 +129,7 @@ def _specs_of(cls: type, prefix: str, rebuild: bool, section: str) -> Iterator[P
         if isinstance(meta, Group) and meta.per_method:
             yield from _controller_specs(prefix + meta.prefix, meta.rebuild)
         elif isinstance(meta, Group):
-            yield from _specs_of(_nested(cls, f), prefix + meta.prefix, meta.rebuild, _nested(cls, f).__name__)
+            yield from _specs_of(_nested(cls, f), prefix + meta.prefix, meta.rebuild, _where(_nested(cls, f)))
         elif f.name in entries:
             yield from _spec(entries[f.name], _default(f), rebuild, section)
 
@@ -134,12 +138,13 @@ def _controller_specs(prefix: str, rebuild: bool) -> Iterator[ParamSpec]:
     common = _common_names()
     for e in _entries(SamplerConfig, prefix):
         if e.field.name in common:
-            yield from _spec(e, _default(e.field), rebuild, "SamplerConfig (every method)")
+            yield from _spec(e, _default(e.field), rebuild, _where(SamplerConfig) + ": every method")
     for name, entry in REGISTRY.items():
         cls = entry.config
         for e in _entries(cls, prefix, method=name):
             if e.field.name not in common:
-                yield from _spec(e, _default(cls.__dataclass_fields__[e.field.name]), rebuild, cls.__name__)
+                yield from _spec(e, _default(cls.__dataclass_fields__[e.field.name]), rebuild,
+                                 f"{_where(cls)}: method {name}")
 
 
 def _spec(e: _Entry, default: Any, rebuild: bool, section: str) -> Iterator[ParamSpec]:
@@ -157,8 +162,8 @@ def _spec(e: _Entry, default: Any, rebuild: bool, section: str) -> Iterator[Para
 
 @lru_cache(maxsize=4)
 def _table_for(registry: tuple) -> tuple[tuple[ParamSpec, ...], dict[str, ParamSpec]]:
-    specs = (*_specs_of(NavigatorSettings, "", False, "NavigatorSettings"),
-             *_specs_of(NodeParams, "", False, "NodeParams (the node)"))
+    specs = (*_specs_of(NavigatorSettings, "", False, _where(NavigatorSettings)),
+             *_specs_of(NodeParams, "", False, _where(NodeParams) + ": the node itself"))
     by_name: dict[str, ParamSpec] = {}
     for s in specs:
         if s.name in by_name:
@@ -327,3 +332,51 @@ def descriptor(spec: ParamSpec):
 def ros_value(value: Value) -> Value:
     """A value as rclpy declares it (tuples become lists)."""
     return list(value) if isinstance(value, tuple) else value
+
+
+# -- the docs table ---------------------------------------------------------------------------------
+_DOC_HEAD = """# Parameters of `uge_mpc_node`
+
+Generated from the metadata of the config fields (`uge_mpc_ros/param_meta.py`; the method list from
+`controllers.REGISTRY`) by `.venv/bin/uge-mpc param table > docs/parameters.md`: edit the field's
+`metadata=param(...)`, not this file (`test/test_param_meta.py` fails while it is stale). Ranges are
+inclusive and enforced by the ROS descriptors; every change is then validated by building the core
+configuration (the node returns its `ValueError` as the refusal reason) and applied at the next cycle.
+*rebuild*: the change builds a new controller (its warm start kept when the horizon and model_dt are
+unchanged); *read-only*: taken at startup (`threads`: at configure). The vehicle values are in
+`config/uge_mpc.yaml`.
+"""
+
+
+def _doc_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value) if len(repr(value)) <= 8 else f"{value:.6g}"
+    if isinstance(value, tuple):
+        return "[" + ", ".join(_doc_value(v) for v in value) + "]"
+    if isinstance(value, str):
+        return f"`{value}`" if value else '`""`'
+    return str(value)
+
+
+def markdown_table() -> str:
+    """docs/parameters.md: one table per config, in declaration order."""
+    out = [_DOC_HEAD]
+    section = None
+    for s in param_specs():
+        if s.section != section:
+            section = s.section
+            out.append(f"\n## {section}\n\n| parameter | type | default | range / choices | unit | changes | description |"
+                       "\n|---|---|---|---|---|---|---|")
+        if s.choices:
+            allowed = ", ".join(f"`{c}`" for c in s.choices)
+        elif s.low is not None:
+            allowed = f"[{_doc_value(s.low)}, {_doc_value(s.high)}]"
+        else:
+            allowed = ""
+        changes = "read-only" if s.read_only else "rebuild" if s.rebuild else "live"
+        default = s.doc_default if s.doc_default is not None else _doc_value(s.default)
+        cells = (f"`{s.name}`", type(s.default).__name__, default, allowed, s.unit, changes, s.description)
+        out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(out) + "\n"
