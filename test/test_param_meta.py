@@ -1,6 +1,7 @@
 """One source of parameter metadata (issue 15 item 4): the node's parameter table, the ROS
 descriptors, the offline checks and docs/parameters.md are generated from the config fields'
-``metadata=param(...)`` and the method registry. No DDS here (the descriptors are messages)."""
+``metadata=param(...)`` and the method registry. No ROS here (the descriptors:
+test/ros/test_ros_param_meta.py)."""
 
 from __future__ import annotations
 
@@ -17,8 +18,8 @@ from uge_mpc_ros.controllers import REGISTRY, Method, Mppi, MppiConfig, SamplerC
 from uge_mpc_ros.navigator import Navigator, NavigatorSettings
 from uge_mpc_ros.param_meta import Group, Internal, Param, meta_of, missing, param
 from uge_mpc_ros.ros import params
-from uge_mpc_ros.ros.params import (NodeParams, check_value, default_values, descriptor, markdown_table,
-                                    param_specs, settings_from_values)
+from uge_mpc_ros.ros.params import (NodeParams, check_value, default_values, markdown_table, param_specs,
+                                    settings_from_values)
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAPSHOT = ROOT / "test/ros/data/params_before_issue15.json"
@@ -148,20 +149,7 @@ def test_param_metadata_is_checked(kwargs, words):
         param(**kwargs)
 
 
-# -- descriptors generated from the metadata -----------------------------------------------------
-def test_descriptors_carry_ranges_choices_and_read_only():
-    by_name = params.SPEC_BY_NAME
-    d = descriptor(by_name["vehicle.v_max"])
-    assert (d.floating_point_range[0].from_value, d.floating_point_range[0].to_value) == (0.01, 20.0)
-    d = descriptor(by_name["uge.iterations"])
-    assert (d.integer_range[0].from_value, d.integer_range[0].to_value) == (0, 100)
-    assert descriptor(by_name["method"]).additional_constraints == "one of: mppi, log_mppi, mog_mppi, svmpc, uge"
-    assert descriptor(by_name["cost.goal_distance"]).additional_constraints == "one of: euclidean, geodesic"
-    assert descriptor(by_name["uge.selection"]).additional_constraints.endswith("euclidean, hellinger_sum")
-    assert [s.name for s in param_specs() if descriptor(s).read_only] == ["autostart", "threads", "base_frame"]
-    assert by_name["noise_std_steer"].unit == "rad" and by_name["control_rate"].unit == "Hz"
-
-
+# -- choices -------------------------------------------------------------------------------------
 def test_every_choice_is_accepted_and_a_non_choice_refused_by_the_core():
     """The choices in the metadata are the ones the configs accept (each other string is refused)."""
     for spec in param_specs():
@@ -202,7 +190,8 @@ def _other_value(spec):
     return None
 
 
-NAVIGATOR_SPECS = [s for s in param_specs() if s.section != params._where(NodeParams) + ": the node itself"
+# The navigator's parameters under the default method (uge): the node's own and other methods' are not its.
+NAVIGATOR_SPECS = [s for s in param_specs() if s.name not in {f.name for f in fields(NodeParams)}
                    and s.name.split(".")[0] not in set(REGISTRY) - {"uge"}]
 
 

@@ -26,14 +26,14 @@ GOAL_DISTANCES = ("euclidean", "geodesic")
 class CostConfig:
     # MPC setting; trajectory optimisation uses 50
     lambda_obs: float = field(default=1e3, metadata=param(
-        "weight of the obstacle cost (MPC: 1e3)", range=(0.0, 1000000000.0)))
+        "weight of the obstacle cost (MPC: 1e3)", range=(0.0, 1e9)))
     lambda_dist: float = field(default=10.0, metadata=param(
-        "weight of the distance to the goal", unit="1/m", range=(0.0, 1000000000.0)))
+        "weight of the distance to the goal", unit="1/m", range=(0.0, 1e9)))
     # action regulariser, 0 in the paper's experiments
     lambda_u: float = field(default=0.0, metadata=param(
-        "weight of the control-rate regulariser", range=(0.0, 1000000000.0)))
+        "weight of the control-rate regulariser", range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
-        "obstacle cost of a collided state (latched)", range=(0.0, 1000000000.0)))
+        "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
         "goal reached within this distance (m)", unit="m", range=(0.001, 100.0), name="goal_radius"))
     goal_distance: str = field(default="euclidean", metadata=param(

@@ -23,13 +23,10 @@ from .param_meta import param
 class InflationConfig:
     """How cost decays with clearance (Nav2-style exponential inflation)."""
 
-    # clearance (m) beyond which the footprint cost is 0
     inflation_radius: float = field(default=0.6, metadata=param(
         "clearance (m) beyond which the footprint cost is 0", unit="m", range=(0.0, 10.0)))
-    # 1/m, decay rate of the cost with clearance
     cost_scaling: float = field(default=5.0, metadata=param(
         "decay rate (1/m) of the cost with clearance", unit="1/m", range=(0.0, 100.0)))
-    # cost at zero clearance; collision itself costs 1.0
     inscribed_cost: float = field(default=0.99, metadata=param(
         "cost at zero clearance (collision is 1)", range=(0.0, 1.0)))
 

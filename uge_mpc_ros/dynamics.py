@@ -28,7 +28,6 @@ class VehicleConfig:
     # footprint rectangle along the heading
     length: float = field(default=0.80, metadata=param("footprint length (m)", unit="m", range=(0.01, 20.0)))
     width: float = field(default=0.50, metadata=param("footprint width (m)", unit="m", range=(0.01, 10.0)))
-    # footprint centre ahead of the rear axle (reference point)
     footprint_offset: float = field(default=0.25, metadata=param(
         "footprint centre ahead of the rear axle (m)", unit="m", range=(-10.0, 10.0)))
     v_min: float = field(default=0.0, metadata=param(
@@ -41,18 +40,15 @@ class VehicleConfig:
     # Actuator limits of the ESC and steering servo (see actuator.py). Defaults: a 1/5-scale
     # truck reaches 4 m/s in ~1.3 s and brakes from it in 1 s on tarmac; a standard servo turns
     # lock to lock (60 deg) in ~0.35 s, derated to 3 rad/s for the load of the front axle.
-    # m/s^2, |v| growing
     max_accel: float = field(default=3.0, metadata=param(
         "ESC: largest speed increase (m/s^2); every plan and command obeys it", unit="m/s^2", range=(0.001, 100.0)))
-    # m/s^2, |v| shrinking (ordinary stops)
     max_decel: float = field(default=4.0, metadata=param(
         "ESC: largest speed decrease of ordinary stops and plans (m/s^2)", unit="m/s^2", range=(0.001, 100.0)))
     max_steer_rate: float = field(default=3.0, metadata=param(
-        "steering servo: largest steering rate (rad/s)", unit="rad/s", range=(0.001, 100.0)))  # rad/s
+        "steering servo: largest steering rate (rad/s)", unit="rad/s", range=(0.001, 100.0)))
     emergency_decel: float = field(default=8.0, metadata=param(
         "braking of the collision monitor and the e-stop only (m/s^2), >= max_decel", unit="m/s^2",
-        range=(0.001, 100.0)))  # m/s^2, used only by the collision monitor and the e-stop
-    # False: the paper's ideal actuator (commands change instantly)
+        range=(0.001, 100.0)))
     actuator_limits: bool = field(default=True, metadata=param(
         "apply the rate limits (False: the paper's ideal actuator; never on a vehicle)"))
 

@@ -30,11 +30,10 @@ class LocalMapConfig:
         "log-odds added along a ray (negative)", range=(-10.0, -0.001)))
     min_log_odds: float = field(default=-2.0, metadata=param("lower clamp of the evidence", range=(-100.0, 0.0)))
     max_log_odds: float = field(default=3.5, metadata=param("upper clamp of the evidence", range=(0.0, 100.0)))
-    # a cell is an obstacle above this evidence
     occupied_log_odds: float = field(default=0.5, metadata=param(
         "evidence above which a cell is an obstacle", range=(-100.0, 100.0)))
     clear_on_no_return: bool = field(default=True, metadata=param(
-        "a beam without return clears its ray up to range_max"))  # an inf range clears its ray up to range_max
+        "a beam without return clears its ray up to range_max"))
     inflation: InflationConfig = field(default=InflationConfig(), metadata=group(""))
 
     def __post_init__(self) -> None:

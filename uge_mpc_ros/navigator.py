@@ -52,18 +52,16 @@ _NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than dri
 
 @dataclass(frozen=True)
 class NavigatorConfig:
-    # Hz; the controller's model dt may be shorter
     control_rate: float = field(default=10.0, metadata=param(
         "control cycles per second (Hz); a change restarts the timer; the period (the time a command is held) must "
         "not exceed stale_timeout nor safety_time when > 0", unit="Hz", range=(2.0, 100.0), rebuild=True))
-    # s without fresh odometry or scans -> zero command
     stale_timeout: float = field(default=0.5, metadata=param(
         "odometry or scans older than this (s) give a zero command", unit="s", range=(0.01, 10.0)))
     latency_compensation: bool = field(default=True, metadata=param(
         "predict the pose from the odometry stamp to the cycle time"))
     lidar_offset: float = field(default=0.25, metadata=param(
         "LiDAR ahead of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
-        range=(-10.0, 10.0)))  # m, LiDAR ahead of the rear axle along the heading
+        range=(-10.0, 10.0)))
     # The rest of the LiDAR mount (the fallback when no TF is published; see frames.PlanarMount).
     lidar_y: float = field(default=0.0, metadata=param(
         "LiDAR left of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
@@ -87,23 +85,20 @@ class NavigatorConfig:
     # goal: the controller keeps its warm start and the reached latch (re-published goals).
     goal_tolerance: float = field(default=0.05, metadata=param(
         "a goal moved less than this (m) is the same goal (goal in force and reached latch kept)", unit="m",
-        range=(0.0, 10.0)))  # m
+        range=(0.0, 10.0)))
     goal_yaw_tolerance: float = field(default=math.radians(5.0), metadata=param(
-        "a /goal_pose turned less than this (rad) is the same goal", unit="rad", range=(0.0, 3.14159)))  # rad
-    # s of odometry kept to look up the pose of each scan
+        "a /goal_pose turned less than this (rad) is the same goal", unit="rad", range=(0.0, 3.14159)))
     odom_history: float = field(default=2.0, metadata=param(
         "odometry kept (s) to look up the pose of each scan; >= stale_timeout", unit="s", range=(0.01, 60.0)))
     # Persistent no_solution: back up (if the vehicle may) or report "stuck" (recovery.py).
-    # s of consecutive no_solution; 0 = never recover
     recovery_after: float = field(default=1.0, metadata=param(
         "s of persistent no_solution before backing up (or 'stuck'); 0 = never", unit="s", range=(0.0, 60.0)))
-    # s of backing up per attempt
     recovery_time: float = field(default=1.0, metadata=param(
         "s of backing up per recovery (needs vehicle.allow_reverse)", unit="s", range=(0.01, 10.0)))
     recovery_speed: float = field(default=0.3, metadata=param(
-        "backing-up speed of a recovery (m/s)", unit="m/s", range=(0.01, 5.0)))  # m/s backwards
+        "backing-up speed of a recovery (m/s)", unit="m/s", range=(0.01, 5.0)))
     recovery_attempts: int = field(default=2, metadata=param(
-        "recoveries per goal before the status is 'stuck'", range=(0, 100)))  # per goal
+        "recoveries per goal before the status is 'stuck'", range=(0, 100)))
     # Progress checker (progress.py): distance to the goal not reduced by required_distance in
     # time_allowance -> no_progress in diagnostics, sampling noise x explore_gain meanwhile.
     progress: ProgressConfig = field(default=ProgressConfig(), metadata=group("progress."))

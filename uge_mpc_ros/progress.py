@@ -30,8 +30,7 @@ from .param_meta import param
 class ProgressConfig:
     required_distance: float = field(default=0.5, metadata=param(
         "progress checker: the distance to the goal (straight line) must fall by this (m) ...", unit="m",
-        range=(0.001, 100.0)))  # m the distance to the goal must fall by ...
-    # ... within this many seconds, else no_progress
+        range=(0.001, 100.0)))
     time_allowance: float = field(default=10.0, metadata=param(
         "... within this time (s), else the cycle reports no_progress", unit="s", range=(0.1, 600.0)))
     # Sampling noise x this while no_progress holds (1 = no reaction). Default from the

@@ -31,7 +31,6 @@ class MogMppiConfig(SamplerConfig):
     # 0: fill the budget, (budget - 1) // components
     samples_per_component: int = field(default=0, metadata=param(
         "samples per component; 0 fills the budget", unit="samples", range=(0, 100000)))
-    # "range": cover the control range; "spread": N(nominal, Sigma_u) draws
     init: str = field(default="range", metadata=param(
         "initial components: 'range' (cover the control range) or 'spread' (N(nominal, Sigma_u))", choices=MOG_INITS))
 

@@ -57,7 +57,6 @@ def euclidean_score(c_means: np.ndarray, means: np.ndarray, mask: np.ndarray) ->
 @dataclass(frozen=True)
 class UgeConfig(SamplerConfig):
     num_particles: int = field(default=6, metadata=param("particles N, including the nominal", range=(1, 1000)))
-    # K separation iterations
     iterations: int = field(default=8, metadata=param("separation iterations K per cycle", range=(0, 100)))
     # M; 0: the most that fits the budget
     candidates_per_particle: int = field(default=0, metadata=param(
