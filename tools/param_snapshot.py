@@ -1,9 +1,12 @@
 """Snapshot of the node's parameter table: names, defaults, ranges, descriptions, read-only flags
-and the refusal reasons at and beyond each range's ends. Written once from the hand-written
-table that issue 15 replaced (test/ros/data/params_before_issue15.json); the test compares the
-generated table against it.
+and the refusal reasons at and beyond each range's ends.
 
-    .venv/bin/python tools/param_snapshot.py > test/ros/data/params_before_issue15.json
+test/ros/data/params_before_issue15.json was written once by this script from the hand-written
+table that issue 15 replaced (commit f1be2eb, `git archive f1be2eb | tar -x -C /tmp/old`, then
+`python tools/param_snapshot.py` there); test/test_param_meta.py runs it on the generated table
+and compares. Do not regenerate the file from the current code (that would bless any change):
+a deliberate change of a name, default or range is edited into the JSON by hand, in the commit
+that makes it.
 """
 
 from __future__ import annotations
