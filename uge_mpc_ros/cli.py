@@ -19,6 +19,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "latency": ("latency", "time one control step per method and budget (--threads: kernel threads)"),
     "bench": ("bench", "paper benchmarks: 'bench to' (Table I) and 'bench mpc' (Table II)"),
     "worlds": ("worlds", "generate seeded benchmark worlds (feasible ones only): 'worlds generate'"),
+    "tune": ("tune", "equal-budget tuning with Optuna on training worlds, tested on disjoint worlds"),
 }
 
 
