@@ -164,6 +164,18 @@ def test_a_trial_left_running_by_a_killed_run_is_asked_again(fake, worlds, tmp_p
     assert [(p, v) for _n, p, v in history(resumed, "mppi")] == [(p, v) for _n, p, v in history(straight, "mppi")]
 
 
+def test_the_default_is_evaluated_even_when_its_trial_was_killed(fake, worlds, tmp_path):
+    cfg = config(worlds, trials=2)
+    storage = f"sqlite:///{tmp_path / 'study.db'}"
+    study = tune.open_study(cfg, "mppi", storage)
+    study.enqueue_trial(tune_space.default_params("mppi", 64), user_attrs={"default": True})
+    study.ask()  # the default trial, killed before it was told
+    data = tune.main(cfg, tmp_path / "out", storage=storage)
+    s = data["methods"]["mppi"]
+    assert s["default"]["number"] == 1 and s["history"][0]["number"] == 1
+    assert s["default"]["params"] == tune_space.default_params("mppi", 64)
+
+
 def test_every_method_gets_the_same_number_of_trials(fake, worlds, tmp_path):
     data = tune.main(config(worlds, methods=("uge", "mppi", "svmpc"), trials=3), tmp_path / "out")
     counts = {m: len(s["history"]) for m, s in data["methods"].items()}
@@ -211,6 +223,16 @@ def test_params_file_round_trips_through_the_node_loader(method, worlds, tmp_pat
     want = make_config(method, **method_settings(method, 512, overrides=overrides))
     assert settings.method == method and settings.controller == want
     assert settings.cost.goal_distance == "geodesic" and settings.vehicle.actuator_limits
+
+
+def test_fixed_settings_go_into_the_params_file(worlds, tmp_path):
+    cfg = config(worlds, methods=("uge",), extra={"progress.explore_gain": 2.0, "uge.persistent": True})
+    tree = tune.params_tree("uge", cfg, tune_space.to_overrides("uge", {"split": "4/4/16", "temperature": 0.01}))
+    validate_params(tree)
+    s = settings_from_values(flatten(tree["/**"]["ros__parameters"]))
+    assert s.navigator.progress.explore_gain == 2.0 and s.controller.persistent
+    assert (s.controller.num_particles, s.controller.iterations, s.controller.mppi_samples) == (4, 4, 16)
+    assert s.controller.temperature == 0.01 and s.controller.sample_budget == 64
 
 
 # -- bad input: one line, exit 2, nothing written ----------------------------------------------------------

@@ -287,7 +287,7 @@ def _rate(records: Sequence[dict]) -> dict:
 def summarise(config: TuneConfig, method: str, study, test_best: list[dict], test_default: list[dict]) -> dict:
     best = best_trial(study, config.trials)
     done = completed(study)[: config.trials]
-    default = next(t for t in done if t.user_attrs.get("default") or t.number == 0)
+    default = next(t for t in done if t.user_attrs.get("default"))
     key = lambda r: (r["world"], r["seed"])  # noqa: E731
     only_best, only_default, shared = paired_counts({key(r): r["success"] for r in test_best},
                                                     {key(r): r["success"] for r in test_default})
@@ -343,7 +343,8 @@ def params_tree(method: str, config: TuneConfig, overrides: dict) -> dict:
     the method's own fields under ``<method>:``."""
     from .settings import method_settings
 
-    settings = method_settings(method, config.budget, overrides={**config.extra, **overrides})
+    controller, progress = mpc.split_overrides({**config.extra, **overrides})
+    settings = method_settings(method, config.budget, overrides=controller)
     settings.pop("seed")
     top: dict = {"method": method}
     own: dict = {}
@@ -360,6 +361,10 @@ def params_tree(method: str, config: TuneConfig, overrides: dict) -> dict:
             own[key] = [float(v) for v in value] if isinstance(value, (list, tuple)) else value
     if own:
         top[method] = own
+    fixed = {k.removeprefix("progress."): getattr(progress, k.removeprefix("progress."))
+             for k in config.extra if k.startswith("progress.")}
+    if fixed:  # --set progress.<field>: the navigator's progress checker, as in the trials
+        top["progress"] = fixed
     top["cost"] = {"goal_distance": config.goal_distance}
     top["vehicle"] = {"actuator_limits": config.actuator == "truck"}
     return {"/**": {"ros__parameters": top}}
@@ -406,7 +411,7 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
         study = studies[m]
         best = best_trial(study, config.trials)
         test_default = _test_run(config, m, {}, out_dir / "test" / f"{m}-default", jobs)
-        if best.user_attrs.get("default") or best.number == 0:
+        if best.user_attrs.get("default"):
             test_best = test_default
         else:
             test_best = _test_run(config, m, best.user_attrs["overrides"], out_dir / "test" / f"{m}-best", jobs)
