@@ -1,4 +1,4 @@
-"""The trajectory cost of the paper (eq. cost_function_unified), vectorised over a batch.
+"""The trajectory cost of the paper (eq. cost_function_unified) as a sum of terms, vectorised over a batch.
 
 J = sum_{t <= end} C_state(x_t) + lambda_u sum_{t < end} C_u(u_t), where ``end`` is the first
 state inside the goal region (cost accumulation stops there; its C_state is the terminal cost)
@@ -6,12 +6,25 @@ or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal|| before the firs
 state, and lambda_obs C_collided + lambda_dist d_c from it on, with d_c frozen at that state.
 The distance is the paper's straight line, or with ``goal_distance="geodesic"`` the cost-to-go
 through the costmap (cost_to_go.py); the goal test is always the straight line.
+
+In the spirit of Nav2's critics (without plugin loading), each part is a term that returns a
+(B, T+1) array, entry t being what state t (or the control u_{t-1} that leads to it) costs:
+
+- :class:`ObstacleTerm`: lambda_obs C_obs(x_t);
+- :class:`GoalDistanceTerm`: lambda_dist times the straight-line or geodesic distance;
+- :class:`SmoothnessTerm`: lambda_u ||(u_{t-1} - u_{t-2}) / scale||^2 (the action regulariser).
+
+The trajectory-level rules (:func:`trajectory_rules`: the collision latch and the goal stop)
+are applied once, on top of all terms: from the first colliding state on each term takes its
+``after_collision`` value (or keeps its own, for the smoothness term), and only the states up to
+``end`` count. The per-term sums of any row are :meth:`CostResult.breakdown`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 
@@ -42,6 +55,131 @@ class CostConfig:
                              f"choose one of {', '.join(GOAL_DISTANCES)}")
 
 
+# -- what the terms read -----------------------------------------------------------------------
+@dataclass
+class CostInputs:
+    """A batch to cost, with the per-state quantities that terms and rules share (computed once)."""
+
+    states: np.ndarray  # (B, T+1, 3)
+    controls: np.ndarray  # (B, T, 2)
+    costmap: Costmap
+    goal: np.ndarray  # (2,)
+    previous_command: np.ndarray | None = None  # (2,) u_{-1}, the command in effect
+    footprint: np.ndarray = field(init=False)  # (B, T+1) C_obs in [0, 1]; 1 = collision
+    straight: np.ndarray = field(init=False)  # (B, T+1) straight-line distance to the goal
+
+    def __post_init__(self) -> None:
+        self.footprint = self.costmap.footprint_cost(self.states)
+        self.straight = np.hypot(self.states[..., 0] - self.goal[0], self.states[..., 1] - self.goal[1])
+
+
+# -- the terms ---------------------------------------------------------------------------------
+class CostTerm(Protocol):
+    """One additive part of J. ``weight`` 0 switches it off (it then costs nothing to evaluate)."""
+
+    name: str
+    weight: float
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        """(B, T+1): the cost at each state before the trajectory-level rules."""
+        ...
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> np.ndarray | None:
+        """(B,) the value of every state from the first colliding one on (``first_hit`` (B,),
+        clipped to T), or None to keep ``values`` there."""
+        ...
+
+
+@dataclass(frozen=True)
+class ObstacleTerm:
+    """lambda_obs C_obs(x_t); lambda_obs C_collided from the first collision on."""
+
+    weight: float
+    c_collided: float
+    name: str = "obstacle"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        return self.weight * inputs.footprint
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> np.ndarray:
+        return np.full(values.shape[0], self.weight * self.c_collided)
+
+
+@dataclass(frozen=True)
+class GoalDistanceTerm:
+    """lambda_dist d(p_t, goal), d the straight line or the geodesic cost-to-go; frozen at the
+    first colliding state (d_c), so a rollout gains nothing by leaving the wall towards the goal."""
+
+    weight: float
+    distance: str = "euclidean"
+    name: str = "goal"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        if self.distance == "geodesic":
+            return self.weight * cost_to_go.goal_field(inputs.costmap, inputs.goal).distance(inputs.states)
+        return self.weight * inputs.straight
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> np.ndarray:
+        return values[np.arange(values.shape[0]), first_hit]
+
+
+@dataclass(frozen=True)
+class SmoothnessTerm:
+    """lambda_u C_u(u_{t-1}) at state t (entry 0 is 0): C_u(u_t) = ||(u_t - u_{t-1}) / scale||^2,
+    u_{-1} the command in effect (without one, u_0: the first change is free). Not latched."""
+
+    weight: float
+    scale: np.ndarray | None = None  # (2,), default ones
+    name: str = "smoothness"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        controls = inputs.controls
+        batch = controls.shape[0]
+        scale = np.ones(2) if self.scale is None else np.asarray(self.scale)
+        previous = inputs.previous_command
+        first = controls[:, :1] if previous is None else np.broadcast_to(previous, (batch, 1, 2))
+        change = (np.diff(controls, axis=1, prepend=first) / scale) ** 2  # (B, T, 2): u_t - u_{t-1}
+        out = np.zeros(inputs.states.shape[:2])
+        out[:, 1:] = self.weight * change.sum(axis=-1)
+        return out
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> None:
+        return None
+
+
+def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None) -> tuple[CostTerm, ...]:
+    """The terms of ``config`` in the paper's order (the order their values are added in)."""
+    return (ObstacleTerm(config.lambda_obs, config.c_collided),
+            GoalDistanceTerm(config.lambda_dist, config.goal_distance),
+            SmoothnessTerm(config.lambda_u, control_scale))
+
+
+# -- the trajectory-level rules ----------------------------------------------------------------
+@dataclass
+class Rules:
+    first_hit: np.ndarray  # (B,) first colliding state, T+1 if none
+    reached: np.ndarray  # (B,) bool: enters the goal region before any collision
+    end: np.ndarray  # (B,) last state that counts: the goal state, or T
+    latched: np.ndarray | None  # (B, T+1) bool: at or after the first collision; None if no row collides
+    counted: np.ndarray  # (B, T+1) bool: t <= end
+
+
+def trajectory_rules(inputs: CostInputs, goal_radius: float) -> Rules:
+    """The collision latch and the goal stop. A colliding state in the goal region is a collision."""
+    steps = inputs.states.shape[1]
+    hit = inputs.footprint >= 1.0
+    in_goal = inputs.straight <= goal_radius
+    never = steps  # index past the last state
+    first_hit = np.where(hit.any(axis=1), hit.argmax(axis=1), never)
+    first_goal = np.where(in_goal.any(axis=1), in_goal.argmax(axis=1), never)
+    reached = first_goal < first_hit
+    end = np.where(reached, first_goal, steps - 1)
+    t = np.arange(steps)
+    latched = first_hit[:, None] <= t
+    return Rules(first_hit, reached, end, latched if latched.any() else None, t <= end[:, None])
+
+
+# -- the sum -----------------------------------------------------------------------------------
 @dataclass
 class CostResult:
     total: np.ndarray  # (B,) J per trajectory
@@ -49,9 +187,67 @@ class CostResult:
     reached: np.ndarray  # (B,) bool: enters the goal region before any collision
     end_index: np.ndarray  # (B,) last state that counts (goal state or T)
     min_goal_distance: np.ndarray  # (B,) over the counted states
+    # Per term, its (B, T+1) values after the rules (None: weight 0) and the counted states:
+    # kept as computed, summed only when :meth:`breakdown` asks (the plan's, once per cycle).
+    term_values: dict[str, np.ndarray | None] = field(default_factory=dict)
+    counted: np.ndarray | None = None
+
+    def breakdown(self, row: int = 0) -> dict[str, float]:
+        """{term name: its share of ``total[row]``}; the shares add up to it (to round-off)."""
+        out = {}
+        for name, values in self.term_values.items():
+            out[name] = 0.0 if values is None else float(np.where(self.counted[row], values[row], 0.0).sum())
+        return out
+
+
+def evaluate_terms(inputs: CostInputs, terms: tuple[CostTerm, ...], goal_radius: float) -> CostResult:
+    """J of ``inputs`` as the sum of ``terms`` under the trajectory-level rules."""
+    rules = trajectory_rules(inputs, goal_radius)
+    steps = inputs.states.shape[1]
+    stage = None
+    term_values: dict[str, np.ndarray | None] = {}
+    for term in terms:
+        if term.weight == 0:  # adds exactly nothing: skip the work
+            term_values[term.name] = None
+            continue
+        values = term.values(inputs)
+        if rules.latched is not None:
+            frozen = term.after_collision(values, np.minimum(rules.first_hit, steps - 1))
+            if frozen is not None:
+                values = np.where(rules.latched, frozen[:, None], values)
+        term_values[term.name] = values
+        stage = values if stage is None else stage + values
+    if stage is None:
+        stage = np.zeros(inputs.states.shape[:2])
+    total = np.where(rules.counted, stage, 0.0).sum(axis=1)
+    min_dist = np.where(rules.counted, inputs.straight, np.inf).min(axis=1)
+    # Only counted states can collide: a wall met after the goal is not the trajectory's (and
+    # trajopt's success test, reached and not collided, must not fail on it).
+    return CostResult(total, rules.first_hit <= rules.end, rules.reached, rules.end, min_dist,
+                      term_values, rules.counted)
 
 
 def trajectory_cost(
+    states: np.ndarray,
+    controls: np.ndarray,
+    costmap: Costmap,
+    goal: np.ndarray,
+    config: CostConfig,
+    control_scale: np.ndarray | None = None,
+    previous_command: np.ndarray | None = None,
+) -> CostResult:
+    """Cost of states (B, T+1, 3) driven by controls (B, T, 2) towards goal (2,).
+
+    ``control_scale`` (2,) normalises the smoothness regulariser C_u(u_t) = ||(u_t - u_{t-1}) /
+    scale||^2, with u_{-1} = ``previous_command`` (the command in effect; default: u_0, so the
+    first change is free), summed over the counted steps.
+    """
+    inputs = CostInputs(states, controls, costmap, goal, previous_command)
+    return evaluate_terms(inputs, cost_terms(config, control_scale), config.goal_radius)
+
+
+# TEMPORARY: the monolithic cost before the split, for test_cost_terms' old-vs-new comparison.
+def _trajectory_cost_legacy(
     states: np.ndarray,
     controls: np.ndarray,
     costmap: Costmap,

@@ -73,6 +73,17 @@ def propagate_covariances_recursive(jacobians: np.ndarray, q: np.ndarray) -> np.
     return out
 
 
+def covariances_from_jacobians(jacobians: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Sigma_t (B, T+1, 6) of Sigma_{t+1} = A_t Sigma_t A_t^T + Q, Sigma_0 = Q, for any state
+    Jacobians A_t (B, T, 3, 3): the generic path of a MotionModel (the bicycle has a faster one)."""
+    return from_matrix(propagate_covariances_recursive(jacobians, np.asarray(q, float)))
+
+
+def from_matrix(m: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) symmetric -> (..., 6)."""
+    return np.stack([m[..., 0, 0], m[..., 1, 1], m[..., 2, 2], m[..., 0, 1], m[..., 0, 2], m[..., 1, 2]], axis=-1)
+
+
 def to_matrix(cov6: np.ndarray) -> np.ndarray:
     """(..., 6) -> (..., 3, 3)."""
     m = np.empty(cov6.shape[:-1] + (3, 3))

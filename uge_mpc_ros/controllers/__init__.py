@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..cost import CostConfig
 from ..dynamics import VehicleConfig
+from ..motion_model import MotionModel
 from .base import BudgetError, Controller, Plan, SamplerConfig
 from .log_mppi import LogMppi, LogMppiConfig
 from .mog_mppi import MogMppi, MogMppiConfig
@@ -35,8 +36,9 @@ def make_config(name: str, **settings) -> SamplerConfig:
 
 
 def make_controller(name: str, vehicle: VehicleConfig = VehicleConfig(), cost: CostConfig = CostConfig(),
-                    **settings) -> Controller:
-    return controller_class(name)(make_config(name, **settings), vehicle, cost)
+                    model: MotionModel | None = None, **settings) -> Controller:
+    """Method ``name`` with its settings; ``model`` replaces the truck's bicycle (motion_model.py)."""
+    return controller_class(name)(make_config(name, **settings), vehicle, cost, model)
 
 
 __all__ = [

@@ -14,10 +14,10 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..actuator import ActuatorModel
 from ..cost import CostConfig, CostResult, trajectory_cost
 from ..costmap import Costmap
-from ..dynamics import BicycleModel, VehicleConfig
+from ..dynamics import VehicleConfig
+from ..motion_model import BicycleActuatorModel, MotionModel
 
 NOISE_SPACES = ("control", "rate")
 
@@ -96,10 +96,15 @@ class Plan:
     candidate_costs: np.ndarray | None = None  # (K,)
     candidate_covariances: np.ndarray | None = None  # (K, T+1, 6) for uncertainty ellipses
     info: dict = field(default_factory=dict)
+    cost_terms: dict[str, float] = field(default_factory=dict)  # {term: its share of ``cost``} (cost.py)
 
 
 class Controller(ABC):
-    """Base class: owns the model, the seeded generator, the nominal sequence and the count."""
+    """Base class: owns the model, the seeded generator, the nominal sequence and the count.
+
+    ``model`` (motion_model.MotionModel) is everything the controller knows of the vehicle:
+    rollouts, the feasibility projection and the covariance; default the truck's bicycle with
+    its actuator limits, built from ``vehicle`` and the config's dt and hold_steps."""
 
     name: ClassVar[str]
     config_type: ClassVar[type[SamplerConfig]]
@@ -109,15 +114,22 @@ class Controller(ABC):
         config: SamplerConfig | None = None,
         vehicle: VehicleConfig = VehicleConfig(),
         cost: CostConfig = CostConfig(),
+        model: MotionModel | None = None,
     ) -> None:
         config = config if config is not None else self.config_type()
         if not isinstance(config, self.config_type):
             raise TypeError(f"{self.name} needs a {self.config_type.__name__}, got {type(config).__name__}")
+        if model is None:
+            model = BicycleActuatorModel(vehicle, config.dt, config.hold_steps)
+        elif not isinstance(model, MotionModel):
+            raise TypeError(f"{self.name}: model {type(model).__name__} lacks the MotionModel methods "
+                            "(rollout, project, jacobians, covariances, dt, lower, upper)")
+        elif not math.isclose(model.dt, config.dt, rel_tol=1e-12):
+            raise ValueError(f"{self.name}: model dt={model.dt} differs from the config's dt={config.dt}")
         self.config = config
         self.vehicle = vehicle
         self.cost_config = cost
-        self.model = BicycleModel(vehicle, config.dt)
-        self.actuator = ActuatorModel(vehicle, config.dt, config.hold_steps)
+        self.model = model
         self.noise_std = np.asarray(config.noise_std, dtype=float)
         self.rng = np.random.default_rng(config.seed)
         self.rollouts = 0
@@ -192,7 +204,7 @@ class Controller(ABC):
 
     def feasible(self, controls: np.ndarray) -> np.ndarray:
         """Project controls (..., T, 2) onto the actuator limits from the command in effect."""
-        return self.actuator.project(controls, self.command_in_effect)
+        return self.model.project(controls, self.command_in_effect)
 
     def noise(self, shape: tuple[int, ...]) -> np.ndarray:
         """Gaussian control perturbations (..., T, 2): i.i.d. per step with std ``noise_std``
@@ -216,6 +228,7 @@ class Controller(ABC):
         controls = self.nominal
         states = self.rollout(state, controls[None])
         result = self.evaluate(states, controls[None], costmap, goal)
+        terms = result.breakdown(0)
         return Plan(
             command=controls[0].copy(),
             controls=controls.copy(),
@@ -223,6 +236,7 @@ class Controller(ABC):
             cost=float(result.total[0]),
             collided=bool(result.collided[0]),
             reached=bool(result.reached[0]),
+            cost_terms=terms,
             rollouts=self.rollouts,
             candidates=info.pop("candidates", None),
             candidate_costs=info.pop("candidate_costs", None),

@@ -64,12 +64,11 @@ def cover_range(controller: Controller, nominal: np.ndarray, count: int) -> np.n
     others = count - 1
     if others < 1:
         return out
-    vehicle = controller.vehicle
-    v_lo, v_hi = vehicle.speed_low, vehicle.v_max
+    (v_lo, s_lo), (v_hi, s_hi) = (float(v) for v in controller.model.lower), (float(v) for v in controller.model.upper)
     n_v = max(1, int(math.sqrt(others / 2)))
     n_s = math.ceil(others / n_v)
     speeds = v_lo + (v_hi - v_lo) * np.arange(1, n_v + 1) / n_v  # never standing still
-    steers = np.linspace(-vehicle.max_steer, vehicle.max_steer, n_s) if n_s > 1 else np.zeros(1)
+    steers = np.linspace(s_lo, s_hi, n_s) if n_s > 1 else np.zeros(1)
     grid = np.array([(v, s) for v in speeds for s in steers])
     grid = grid[np.round(np.linspace(0, len(grid) - 1, others)).astype(int)]  # drop spread-out extras
     out[1:] = controller.feasible(np.broadcast_to(grid[:, None, :], (others,) + nominal.shape).copy())

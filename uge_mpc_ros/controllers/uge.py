@@ -2,7 +2,7 @@
 
 N particles (particle 1 is the nominal itself) are represented as Gaussian trajectory
 distributions: noise-free rollout as the mean, covariance propagated through the linearised
-bicycle model. For K iterations each particle i >= 2 draws M perturbed candidates and keeps the
+motion model (motion_model.py). For K iterations each particle i >= 2 draws M perturbed candidates and keeps the
 one whose distribution overlaps least (max summed squared Hellinger distance) with the other
 particles of the previous iteration. UGE-MPC then takes the cheapest particle as the nominal
 and runs one MPPI update with L samples around it.
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..costmap import Costmap
-from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya, trajectory_covariances
+from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
@@ -132,7 +132,7 @@ class UgeMpc(Controller):
     def distributions(self, state: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Means (B, T+1, 3) and covariances (B, T+1, 6) of controls (B, T, 2)."""
         states = self.rollout(state, controls)
-        return states, trajectory_covariances(states, controls, self.model.dt, self._q)
+        return states, self.model.covariances(states, controls, self._q)
 
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
