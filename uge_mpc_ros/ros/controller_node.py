@@ -53,7 +53,7 @@ from ..dynamics import VehicleConfig
 from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .footprint import footprint_msg
-from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, level_of
+from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import SPEC_BY_NAME, SPECS, descriptor, goal_from_values, ros_value, settings_from_values
 from .runtime import StartupError, run_node
 from .safety_thread import SafetyThread
@@ -405,7 +405,8 @@ class ControllerNode(LifecycleNode):
                       "invalid_beams": nav.invalid_beams, "odom_refused": nav.odom_refused,
                       "no_solution": nav.no_solution, "watchdog_stops": self.watchdog_stops,
                       # progress checker: 1 while the distance to the goal is not falling; times it began
-                      "no_progress": int(cycle.no_progress), "no_progress_events": nav.no_progress_events}
+                      "no_progress": int(cycle.no_progress), "no_progress_events": nav.no_progress_events,
+                      **cost_term_values(cycle.plan)}  # the chosen plan's cost per term
             self.diag_pub.publish(cv.diagnostics_msg(cycle, nav.settings.method, totals,
                                                      self.get_fully_qualified_name(), self.get_name()))
         self._publish_visualisation(cycle)

@@ -143,3 +143,10 @@ class SummaryWindow:
                "statuses": dict(self.statuses)}
         self.levels, self.compute_ms, self.statuses = [], [], {}
         return out
+
+
+def cost_term_values(plan) -> dict[str, str]:
+    """Diagnostic keys ``cost_<term>`` with the chosen plan's share of its cost per term
+    (cost.py), e.g. cost_obstacle, cost_goal, cost_smoothness; none without a plan."""
+    terms = getattr(plan, "cost_terms", None) or {}
+    return {f"cost_{name}": f"{value:.6g}" for name, value in terms.items()}
