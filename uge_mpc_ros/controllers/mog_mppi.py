@@ -64,7 +64,8 @@ def cover_range(controller: Controller, nominal: np.ndarray, count: int) -> np.n
     others = count - 1
     if others < 1:
         return out
-    (v_lo, s_lo), (v_hi, s_hi) = (float(v) for v in controller.model.lower), (float(v) for v in controller.model.upper)
+    lower, upper = controller.model.lower, controller.model.upper  # the motion model's control range
+    v_lo, v_hi, s_lo, s_hi = float(lower[0]), float(upper[0]), float(lower[1]), float(upper[1])
     n_v = max(1, int(math.sqrt(others / 2)))
     n_s = math.ceil(others / n_v)
     speeds = v_lo + (v_hi - v_lo) * np.arange(1, n_v + 1) / n_v  # never standing still
