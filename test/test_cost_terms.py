@@ -122,7 +122,7 @@ def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() 
     config = CostConfig(lambda_obs=50.0, lambda_dist=10.0, lambda_u=2.0, c_collided=1e3, goal_radius=0.05)
     controls = np.array([[[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]])
     result = trajectory_cost(states_at(0.05, 0.15, 0.25, 0.35), controls, strip(marked=(1,)), np.array([1.05, 0.0]),
-                             config, np.ones(2), np.zeros(2))
+                             config, np.ones(2), np.zeros(2), breakdown=True)
     shares = result.breakdown(0)
     assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0}, rel=1e-12)
     assert result.total[0] == pytest.approx(150039.0, rel=1e-12)
@@ -140,7 +140,7 @@ def test_a_zero_weight_term_is_never_evaluated_and_shares_nothing() -> None:
             return None
 
     data = inputs(states_at(0.05, 0.15), strip())
-    result = evaluate_terms(data, (GoalDistanceTerm(1.0), Exploding()), goal_radius=0.01)
+    result = evaluate_terms(data, (GoalDistanceTerm(1.0), Exploding()), goal_radius=0.01, breakdown=True)
     assert result.breakdown(0) == {"goal": pytest.approx(4.95 + 4.85), "boom": 0.0}
 
 
@@ -213,7 +213,7 @@ def test_random_batches_match_the_reference(seed: int, lambda_u: float) -> None:
     cfg = CostConfig(lambda_obs=float(rng.choice([0.0, 50.0, 1e3])), lambda_u=lambda_u, goal_radius=0.6)
     scale = np.array([1.0, 0.17])
     previous = rng.normal(size=2) if seed % 2 else None
-    result = trajectory_cost(states, controls, cm, goal, cfg, scale, previous)
+    result = trajectory_cost(states, controls, cm, goal, cfg, scale, previous, breakdown=True)
     assert result.collided.any() and result.reached.any() and not result.collided.all()  # rules exercised
     np.testing.assert_allclose(result.total, reference_cost(states, controls, cm, goal, cfg, scale, previous),
                                rtol=1e-12)

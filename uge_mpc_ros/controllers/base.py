@@ -220,14 +220,15 @@ class Controller(ABC):
         self.rollouts += controls.shape[0]
         return self.model.rollout(state, controls)
 
-    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray) -> CostResult:
+    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray,
+                 breakdown: bool = False) -> CostResult:
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
-                               self.command_in_effect)
+                               self.command_in_effect, breakdown)
 
     def _plan(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray, info: dict) -> Plan:
         controls = self.nominal
         states = self.rollout(state, controls[None])
-        result = self.evaluate(states, controls[None], costmap, goal)
+        result = self.evaluate(states, controls[None], costmap, goal, breakdown=True)
         terms = result.breakdown(0)
         return Plan(
             command=controls[0].copy(),
