@@ -220,16 +220,16 @@ class Controller(ABC):
         self.rollouts += controls.shape[0]
         return self.model.rollout(state, controls)
 
-    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray,
-                 breakdown: bool = False) -> CostResult:
+    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray) -> CostResult:
+        # A single trajectory (the plan) keeps its per-term breakdown; sample batches do not.
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
-                               self.command_in_effect, breakdown)
+                               self.command_in_effect, breakdown=states.shape[0] == 1)
 
     def _plan(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray, info: dict) -> Plan:
         controls = self.nominal
         states = self.rollout(state, controls[None])
-        result = self.evaluate(states, controls[None], costmap, goal, breakdown=True)
-        terms = result.breakdown(0)
+        result = self.evaluate(states, controls[None], costmap, goal)
+        terms = result.breakdown(0) if getattr(result, "parts", None) is not None else {}
         return Plan(
             command=controls[0].copy(),
             controls=controls.copy(),
