@@ -1,0 +1,217 @@
+"""Runner of the blind mutation check (tools/mutants_blind.py): one planted bug per copy.
+
+For each mutant: copy the repository (without .venv and .git) to a temporary directory, apply
+the mutant (refused, reported "does not apply", unless its old text occurs exactly once), run
+the non-DDS suite there with ``-x``, and for a survivor the DDS tests (test/ros) too. The
+worktree's .venv is reused by path; PYTHONPATH points at the copy so that the tests and every
+node they start import the mutated package (checked before the first mutant). Results go to
+docs/results/mutation_blind.json after every mutant, so an interrupted run keeps what it did.
+
+    .venv/bin/python tools/mutation_blind.py                 # every mutant, 2 at a time
+    .venv/bin/python tools/mutation_blind.py --only ID ...   # some (merged into the json)
+    .venv/bin/python tools/mutation_blind.py --baseline      # the unmutated copy must pass
+    .venv/bin/python tools/mutation_blind.py --no-dds        # skip the DDS stage for survivors
+    .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+from mutants_blind import MUTANTS, Mutant  # noqa: E402
+
+OUT = ROOT / "docs" / "results" / "mutation_blind.json"
+PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
+NON_DDS = ["test", "--ignore=test/ros"]
+DDS = ["test/ros"]
+_IGNORE = shutil.ignore_patterns(".venv", ".git", ".pytest_cache", "*.egg-info", "build", "install", "log")
+_lock = threading.Lock()
+
+
+def dds_env(copy: Path) -> dict[str, str]:
+    """The environment of common.md (shared memory only), importing from ``copy``."""
+    env = dict(os.environ)
+    for name in ("ROS_STATIC_PEERS", "ROS_LOCALHOST_ONLY", "RMW_IMPLEMENTATION"):
+        env.pop(name, None)
+    env.update(FASTDDS_BUILTIN_TRANSPORTS="SHM", ROS_AUTOMATIC_DISCOVERY_RANGE="SYSTEM_DEFAULT",
+               PYTHONPATH=str(copy) + os.pathsep + env.get("PYTHONPATH", ""), PYTHONDONTWRITEBYTECODE="1")
+    return env
+
+
+def apply(root: Path, mutant: Mutant) -> str | None:
+    """Plant ``mutant`` under ``root``; returns why it does not apply (None: applied)."""
+    path = root / mutant.file
+    if not path.is_file():
+        return f"{mutant.file} does not exist"
+    text = path.read_text()
+    count = text.count(mutant.old)
+    if count != 1:
+        return f"old text found {count} times in {mutant.file} (needs exactly 1)"
+    path.write_text(text.replace(mutant.old, mutant.new))
+    return None
+
+
+def first_failure(output: str) -> str:
+    """The first FAILED/ERROR line of pytest's short summary (or the last line)."""
+    for line in output.splitlines():
+        if re.match(r"^(FAILED|ERROR) ", line):
+            return line[:300]
+    tail = [line for line in output.splitlines() if line.strip()]
+    return tail[-1][:300] if tail else ""
+
+
+def run_pytest(python: str, copy: Path, targets: list[str], timeout: float) -> tuple[int, str, float]:
+    start = time.monotonic()
+    try:
+        proc = subprocess.run(["nice", "-n", "10", python, *PYTEST, *targets], cwd=copy, env=dds_env(copy),
+                              capture_output=True, text=True, timeout=timeout)
+        rc, out = proc.returncode, proc.stdout + proc.stderr
+    except subprocess.TimeoutExpired as exc:
+        rc, out = -9, f"timeout after {timeout:.0f} s\n{(exc.stdout or b'')[-2000:]!r}"
+    return rc, out, time.monotonic() - start
+
+
+def make_copy(tmp: Path) -> Path:
+    copy = tmp / "repo"
+    shutil.copytree(ROOT, copy, ignore=_IGNORE, symlinks=True)
+    return copy
+
+
+def check_imports(python: str, copy: Path) -> None:
+    """The copy, not the worktree, must be what ``import uge_mpc_ros`` finds."""
+    out = subprocess.run([python, "-c", "import uge_mpc_ros; print(uge_mpc_ros.__file__)"], cwd=copy,
+                         env=dds_env(copy), capture_output=True, text=True, check=True).stdout.strip()
+    if not Path(out).resolve().is_relative_to(copy.resolve()):
+        raise SystemExit(f"the copy's package is not the one imported ({out}): mutants would not be tested")
+
+
+def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float) -> dict:
+    name = mutant.id if mutant else "baseline"
+    record: dict = {"id": name}
+    if mutant:
+        record.update(file=mutant.file, old=mutant.old, new=mutant.new, why=mutant.why)
+    with tempfile.TemporaryDirectory(prefix=f"mut_{name}_") as tmp:
+        copy = make_copy(Path(tmp))
+        if mutant:
+            problem = apply(copy, mutant)
+            if problem:
+                record.update(status="does not apply", detail=problem)
+                return record
+        rc, out, secs = run_pytest(python, copy, NON_DDS, timeout)
+        record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
+        if rc != 0:
+            record.update(status="killed" if mutant else "FAILED", stage="non-dds", first_failure=first_failure(out))
+            if rc not in (1,):  # not an ordinary test failure: keep the tail for a look
+                record["tail"] = out[-1500:]
+            return record
+        if not dds:
+            record.update(status="survived", stage="non-dds only (DDS not run)")
+            return record
+        rc, out, secs = run_pytest(python, copy, DDS, timeout)
+        record.update(dds_rc=rc, dds_s=round(secs, 1))
+        if rc != 0:
+            record.update(status="killed" if mutant else "FAILED", stage="dds", first_failure=first_failure(out))
+            if rc not in (1,):
+                record["tail"] = out[-1500:]
+        else:
+            record.update(status="survived" if mutant else "passed", stage="non-dds + dds")
+    return record
+
+
+def git_commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def load() -> dict:
+    if OUT.is_file():
+        return json.loads(OUT.read_text())
+    return {"mutants": []}
+
+
+def save(data: dict, record: dict) -> None:
+    with _lock:
+        rows = [r for r in data["mutants"] if r["id"] != record["id"]]
+        rows.append(record)
+        order = {m.id: k for k, m in enumerate(MUTANTS)}
+        rows.sort(key=lambda r: order.get(r["id"], -1))
+        data["mutants"] = rows
+        counts: dict[str, int] = {}
+        for r in rows:
+            if r["id"] != "baseline":
+                counts[r["status"]] = counts.get(r["status"], 0) + 1
+        data["summary"] = counts
+        data["updated"] = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        data["commit"] = git_commit()
+        data["command"] = "nice -n 10 .venv/bin/python tools/mutation_blind.py (per mutant: pytest " \
+                          + " ".join(PYTEST[2:] + NON_DDS) + "; survivors also " + " ".join(DDS) + ")"
+        OUT.parent.mkdir(parents=True, exist_ok=True)
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--only", nargs="*", help="mutant ids to run")
+    parser.add_argument("--jobs", type=int, default=2, help="mutants run at once (default 2; the machine is shared)")
+    parser.add_argument("--no-dds", action="store_true", help="survivors: skip the DDS tests")
+    parser.add_argument("--baseline", action="store_true", help="run the unmutated copy only")
+    parser.add_argument("--check", action="store_true", help="only report whether each mutant applies")
+    parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
+    parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
+    args = parser.parse_args(argv)
+
+    chosen = [m for m in MUTANTS if not args.only or m.id in args.only]
+    unknown = set(args.only or ()) - {m.id for m in MUTANTS}
+    if unknown:
+        parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
+    if len({m.id for m in MUTANTS}) != len(MUTANTS):
+        parser.error("duplicate mutant ids in tools/mutants_blind.py")
+    if args.check:
+        bad = 0
+        for m in chosen:
+            text = (ROOT / m.file).read_text() if (ROOT / m.file).is_file() else ""
+            n = text.count(m.old)
+            bad += n != 1
+            print(f"{m.id:28s} {'applies' if n == 1 else f'does not apply ({n} matches)'}")
+        return 1 if bad else 0
+
+    with tempfile.TemporaryDirectory(prefix="mut_check_") as tmp:
+        check_imports(args.python, make_copy(Path(tmp)))
+    data = load()
+    if args.baseline:
+        record = run_one(args.python, None, not args.no_dds, args.timeout)
+        save(data, record)
+        print(json.dumps(record, indent=1))
+        return 0 if record["status"] == "passed" else 1
+
+    def job(m: Mutant) -> None:
+        record = run_one(args.python, m, not args.no_dds, args.timeout)
+        save(data, record)
+        secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
+        print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
+              flush=True)
+
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        list(pool.map(job, chosen))
+    print(json.dumps(data["summary"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
