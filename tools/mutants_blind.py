@@ -240,3 +240,17 @@ MUTANTS: list[Mutant] = [
            "yaw = math.atan2(r[0, 1], r[0, 0])  # the sensor's x axis in the ground plane",
            "mount yaw read from the transposed rotation (wrong sign)"),
 ]
+
+# Not run in phase 1: with the machine's load (load average 15-18 on 2 cores, one non-DDS suite
+# run 6-10 min) about 23 mutants fitted before 22:00; these were the least distinct of the 51
+# (chosen before any result of them was known). ``tools/mutation_blind.py --all`` includes them.
+RESERVE = {
+    "nav_predict_command", "nav_same_goal_nowrap", "nav_track_yaw_rate_units", "nav_clearance_padding",
+    "stage_accel_sign", "cost_goal_test_geodesic", "lm_ray_step", "lidar_inside_circle",
+    "odom_equal_stamp_refused", "prog_noise_latched", "rec_reverse_min", "kern_cov_xy_term",
+    "gauss_tt_growth", "base_rate_noise_scale", "mog_range_standstill", "frames_yaw_transposed",
+    # second cut (at 21:22, when the run was slower than measured at first)
+    "lm_occupied_ge", "cost_collided_weight", "odom_arc_centre_sign", "kern_bc_quad_weight",
+    "lidar_increment_partial", "prog_events_repeat", "rec_attempts_off_by_one", "cm_footprint_start",
+    "base_shift_zero_tail", "frames_mount_y_sign", "nav_scan_future_skew", "stage_emergency_decel",
+}

@@ -7,11 +7,13 @@ worktree's .venv is reused by path; PYTHONPATH points at the copy so that the te
 node they start import the mutated package (checked before the first mutant). Results go to
 docs/results/mutation_blind.json after every mutant, so an interrupted run keeps what it did.
 
-    .venv/bin/python tools/mutation_blind.py                 # every mutant, 2 at a time
+    .venv/bin/python tools/mutation_blind.py                 # every mutant but RESERVE, 2 at a time
+    .venv/bin/python tools/mutation_blind.py --all --resume  # also the reserve, skipping those recorded
     .venv/bin/python tools/mutation_blind.py --only ID ...   # some (merged into the json)
     .venv/bin/python tools/mutation_blind.py --baseline      # the unmutated copy must pass
     .venv/bin/python tools/mutation_blind.py --no-dds        # skip the DDS stage for survivors
     .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
+    .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
-from mutants_blind import MUTANTS, Mutant  # noqa: E402
+from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
 
 OUT = ROOT / "docs" / "results" / "mutation_blind.json"
 PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
@@ -74,10 +76,16 @@ def first_failure(output: str) -> str:
     return tail[-1][:300] if tail else ""
 
 
-def run_pytest(python: str, copy: Path, targets: list[str], timeout: float) -> tuple[int, str, float]:
+def failed_tests(output: str) -> list[str]:
+    return [line.split()[1] for line in output.splitlines() if re.match(r"^(FAILED|ERROR) ", line)]
+
+
+def run_pytest(python: str, copy: Path, targets: list[str], timeout: float,
+               stop_first: bool = True) -> tuple[int, str, float]:
     start = time.monotonic()
+    args = PYTEST if stop_first else [a for a in PYTEST if a != "-x"]
     try:
-        proc = subprocess.run(["nice", "-n", "10", python, *PYTEST, *targets], cwd=copy, env=dds_env(copy),
+        proc = subprocess.run(["nice", "-n", "10", python, *args, *targets], cwd=copy, env=dds_env(copy),
                               capture_output=True, text=True, timeout=timeout)
         rc, out = proc.returncode, proc.stdout + proc.stderr
     except subprocess.TimeoutExpired as exc:
@@ -99,7 +107,17 @@ def check_imports(python: str, copy: Path) -> None:
         raise SystemExit(f"the copy's package is not the one imported ({out}): mutants would not be tested")
 
 
-def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float) -> dict:
+def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
+    """Test files named after the mutated module first (a mechanical guess, so that -x stops
+    early), then the whole non-DDS suite (pytest skips the files given twice)."""
+    if mutant is None:
+        return []
+    stem = Path(mutant.file).stem
+    return sorted(str(p.relative_to(copy)) for p in (copy / "test").glob(f"test_{stem}*.py"))
+
+
+def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
+            baseline_dds_failures: list[str] | None = None) -> dict:
     name = mutant.id if mutant else "baseline"
     record: dict = {"id": name}
     if mutant:
@@ -111,24 +129,35 @@ def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float) -> di
             if problem:
                 record.update(status="does not apply", detail=problem)
                 return record
-        rc, out, secs = run_pytest(python, copy, NON_DDS, timeout)
-        record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
-        if rc != 0:
-            record.update(status="killed" if mutant else "FAILED", stage="non-dds", first_failure=first_failure(out))
-            if rc not in (1,):  # not an ordinary test failure: keep the tail for a look
-                record["tail"] = out[-1500:]
-            return record
+        if previous is not None and previous.get("non_dds_rc") == 0 and previous.get("old") == record.get("old"):
+            record.update({k: previous[k] for k in ("non_dds_rc", "non_dds_s") if k in previous})  # --dds-only
+        else:
+            rc, out, secs = run_pytest(python, copy, related_first(copy, mutant) + NON_DDS, timeout)
+            record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
+            if rc != 0:
+                record.update(status="killed" if mutant else "FAILED", stage="non-dds", first_failure=first_failure(out))
+                if rc not in (1,):  # not an ordinary test failure: keep the tail for a look
+                    record["tail"] = out[-1500:]
+                return record
         if not dds:
             record.update(status="survived", stage="non-dds only (DDS not run)")
             return record
-        rc, out, secs = run_pytest(python, copy, DDS, timeout)
-        record.update(dds_rc=rc, dds_s=round(secs, 1))
-        if rc != 0:
-            record.update(status="killed" if mutant else "FAILED", stage="dds", first_failure=first_failure(out))
-            if rc not in (1,):
-                record["tail"] = out[-1500:]
+        # No -x here: the DDS tests are timing-sensitive on a loaded machine, so a mutant is
+        # killed only by a DDS test that the baseline run (--baseline) passed.
+        rc, out, secs = run_pytest(python, copy, DDS, timeout, stop_first=False)
+        failures = failed_tests(out)
+        record.update(dds_rc=rc, dds_s=round(secs, 1), dds_failures=failures)
+        flaky = set(baseline_dds_failures or ())
+        new = [f for f in failures if f not in flaky]
+        if mutant is None:
+            record.update(status="passed" if rc == 0 else "dds failures", stage="non-dds + dds")
+        elif rc not in (0, 1) and not failures:
+            record.update(status="error", stage="dds", tail=out[-1500:])
+        elif new:
+            record.update(status="killed", stage="dds", first_failure=new[0])
         else:
-            record.update(status="survived" if mutant else "passed", stage="non-dds + dds")
+            record.update(status="survived", stage="non-dds + dds"
+                          + (f" (DDS failures also failing on the baseline: {len(failures)})" if failures else ""))
     return record
 
 
@@ -137,6 +166,10 @@ def git_commit() -> str:
         return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     except OSError:
         return ""
+
+
+def data_rows(data: dict) -> dict:
+    return {r["id"]: r for r in data["mutants"]}
 
 
 def load() -> dict:
@@ -168,15 +201,19 @@ def save(data: dict, record: dict) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
+    parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
+    parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
     parser.add_argument("--jobs", type=int, default=2, help="mutants run at once (default 2; the machine is shared)")
     parser.add_argument("--no-dds", action="store_true", help="survivors: skip the DDS tests")
     parser.add_argument("--baseline", action="store_true", help="run the unmutated copy only")
     parser.add_argument("--check", action="store_true", help="only report whether each mutant applies")
+    parser.add_argument("--dds-only", action="store_true",
+                        help="only the DDS stage, for mutants recorded as surviving the non-DDS suite")
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
     args = parser.parse_args(argv)
 
-    chosen = [m for m in MUTANTS if not args.only or m.id in args.only]
+    chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
     unknown = set(args.only or ()) - {m.id for m in MUTANTS}
     if unknown:
         parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
@@ -195,18 +232,33 @@ def main(argv: list[str] | None = None) -> int:
         check_imports(args.python, make_copy(Path(tmp)))
     data = load()
     if args.baseline:
-        record = run_one(args.python, None, not args.no_dds, args.timeout)
+        record = run_one(args.python, None, not args.no_dds, args.timeout,
+                         data_rows(data).get("baseline") if args.dds_only else None)
         save(data, record)
         print(json.dumps(record, indent=1))
-        return 0 if record["status"] == "passed" else 1
+        return 0 if record["status"] in ("passed", "dds failures") else 1
+
+    recorded = {r["id"]: r for r in data["mutants"]}
+    if args.dds_only:
+        chosen = [m for m in chosen if recorded.get(m.id, {}).get("status") == "survived"]
+    if args.resume:
+        chosen = [m for m in chosen if recorded.get(m.id, {}).get("old") != m.old]
 
     def job(m: Mutant) -> None:
-        record = run_one(args.python, m, not args.no_dds, args.timeout)
+        record = run_one(args.python, m, not args.no_dds, args.timeout, recorded.get(m.id) if args.dds_only else None,
+                         recorded.get("baseline", {}).get("dds_failures"))
         save(data, record)
         secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
         print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
               flush=True)
 
+    # Round robin over the files, so that an interrupted run has covered every module.
+    rank: dict[str, int] = {}
+    order = []
+    for m in chosen:
+        rank[m.file] = rank.get(m.file, -1) + 1
+        order.append((rank[m.file], m))
+    chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         list(pool.map(job, chosen))
     print(json.dumps(data["summary"]))
