@@ -14,6 +14,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --no-dds        # skip the DDS stage for survivors
     .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
     .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
+    .venv/bin/python tools/mutation_blind.py --all --tests test/test_pinned_blind.py   # "after"
 """
 
 from __future__ import annotations
@@ -117,7 +118,7 @@ def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
 
 
 def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
-            baseline_dds_failures: list[str] | None = None) -> dict:
+            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None) -> dict:
     name = mutant.id if mutant else "baseline"
     record: dict = {"id": name}
     if mutant:
@@ -132,7 +133,8 @@ def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previ
         if previous is not None and previous.get("non_dds_rc") == 0 and previous.get("old") == record.get("old"):
             record.update({k: previous[k] for k in ("non_dds_rc", "non_dds_s") if k in previous})  # --dds-only
         else:
-            rc, out, secs = run_pytest(python, copy, related_first(copy, mutant) + NON_DDS, timeout)
+            targets = list(tests) if tests else related_first(copy, mutant) + NON_DDS
+            rc, out, secs = run_pytest(python, copy, targets, timeout)
             record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
             if rc != 0:
                 record.update(status="killed" if mutant else "FAILED", stage="non-dds", first_failure=first_failure(out))
@@ -178,6 +180,15 @@ def load() -> dict:
     return {"mutants": []}
 
 
+def save_after(data: dict, record: dict, tests: list[str]) -> None:
+    """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
+    with _lock:
+        after = data.setdefault("after", {})
+        after["tests"] = tests
+        after.setdefault("mutants", {})[record["id"]] = {k: record.get(k) for k in ("status", "first_failure", "non_dds_s")}
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+
+
 def save(data: dict, record: dict) -> None:
     with _lock:
         rows = [r for r in data["mutants"] if r["id"] != record["id"]]
@@ -211,6 +222,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="only the DDS stage, for mutants recorded as surviving the non-DDS suite")
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
+    parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
     args = parser.parse_args(argv)
 
     chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
@@ -245,9 +257,14 @@ def main(argv: list[str] | None = None) -> int:
         chosen = [m for m in chosen if recorded.get(m.id, {}).get("old") != m.old]
 
     def job(m: Mutant) -> None:
-        record = run_one(args.python, m, not args.no_dds, args.timeout, recorded.get(m.id) if args.dds_only else None,
-                         recorded.get("baseline", {}).get("dds_failures"))
-        save(data, record)
+        if args.tests:
+            record = run_one(args.python, m, False, args.timeout, tests=args.tests)
+            save_after(data, record, args.tests)
+        else:
+            record = run_one(args.python, m, not args.no_dds, args.timeout,
+                             recorded.get(m.id) if args.dds_only else None,
+                             recorded.get("baseline", {}).get("dds_failures"))
+            save(data, record)
         secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
         print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
               flush=True)
