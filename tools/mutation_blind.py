@@ -1,0 +1,286 @@
+"""Runner of the blind mutation check (tools/mutants_blind.py): one planted bug per copy.
+
+For each mutant: copy the repository (without .venv and .git) to a temporary directory, apply
+the mutant (refused, reported "does not apply", unless its old text occurs exactly once), run
+the non-DDS suite there with ``-x``, and for a survivor the DDS tests (test/ros) too. The
+worktree's .venv is reused by path; PYTHONPATH points at the copy so that the tests and every
+node they start import the mutated package (checked before the first mutant). Results go to
+docs/results/mutation_blind.json after every mutant, so an interrupted run keeps what it did.
+
+    .venv/bin/python tools/mutation_blind.py                 # every mutant but RESERVE, 2 at a time
+    .venv/bin/python tools/mutation_blind.py --all --resume  # also the reserve, skipping those recorded
+    .venv/bin/python tools/mutation_blind.py --only ID ...   # some (merged into the json)
+    .venv/bin/python tools/mutation_blind.py --baseline      # the unmutated copy must pass
+    .venv/bin/python tools/mutation_blind.py --no-dds        # skip the DDS stage for survivors
+    .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
+    .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
+    .venv/bin/python tools/mutation_blind.py --all --tests test/test_pinned_blind.py   # "after"
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
+
+OUT = ROOT / "docs" / "results" / "mutation_blind.json"
+PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
+NON_DDS = ["test", "--ignore=test/ros"]
+DDS = ["test/ros"]
+_IGNORE = shutil.ignore_patterns(".venv", ".git", ".pytest_cache", "*.egg-info", "build", "install", "log")
+_lock = threading.Lock()
+
+
+def dds_env(copy: Path) -> dict[str, str]:
+    """The environment of common.md (shared memory only), importing from ``copy``."""
+    env = dict(os.environ)
+    for name in ("ROS_STATIC_PEERS", "ROS_LOCALHOST_ONLY", "RMW_IMPLEMENTATION"):
+        env.pop(name, None)
+    env.update(FASTDDS_BUILTIN_TRANSPORTS="SHM", ROS_AUTOMATIC_DISCOVERY_RANGE="SYSTEM_DEFAULT",
+               PYTHONPATH=str(copy) + os.pathsep + env.get("PYTHONPATH", ""), PYTHONDONTWRITEBYTECODE="1")
+    return env
+
+
+def apply(root: Path, mutant: Mutant) -> str | None:
+    """Plant ``mutant`` under ``root``; returns why it does not apply (None: applied)."""
+    path = root / mutant.file
+    if not path.is_file():
+        return f"{mutant.file} does not exist"
+    text = path.read_text()
+    count = text.count(mutant.old)
+    if count != 1:
+        return f"old text found {count} times in {mutant.file} (needs exactly 1)"
+    path.write_text(text.replace(mutant.old, mutant.new))
+    return None
+
+
+def first_failure(output: str) -> str:
+    """The first FAILED/ERROR line of pytest's short summary (or the last line)."""
+    for line in output.splitlines():
+        if re.match(r"^(FAILED|ERROR) ", line):
+            return line[:300]
+    tail = [line for line in output.splitlines() if line.strip()]
+    return tail[-1][:300] if tail else ""
+
+
+def failed_tests(output: str) -> list[str]:
+    return [line.split()[1] for line in output.splitlines() if re.match(r"^(FAILED|ERROR) ", line)]
+
+
+def run_pytest(python: str, copy: Path, targets: list[str], timeout: float,
+               stop_first: bool = True) -> tuple[int, str, float]:
+    start = time.monotonic()
+    args = PYTEST if stop_first else [a for a in PYTEST if a != "-x"]
+    try:
+        proc = subprocess.run(["nice", "-n", "10", python, *args, *targets], cwd=copy, env=dds_env(copy),
+                              capture_output=True, text=True, timeout=timeout)
+        rc, out = proc.returncode, proc.stdout + proc.stderr
+    except subprocess.TimeoutExpired as exc:
+        rc, out = -9, f"timeout after {timeout:.0f} s\n{(exc.stdout or b'')[-2000:]!r}"
+    return rc, out, time.monotonic() - start
+
+
+def make_copy(tmp: Path) -> Path:
+    copy = tmp / "repo"
+    shutil.copytree(ROOT, copy, ignore=_IGNORE, symlinks=True)
+    return copy
+
+
+def check_imports(python: str, copy: Path) -> None:
+    """The copy, not the worktree, must be what ``import uge_mpc_ros`` finds."""
+    out = subprocess.run([python, "-c", "import uge_mpc_ros; print(uge_mpc_ros.__file__)"], cwd=copy,
+                         env=dds_env(copy), capture_output=True, text=True, check=True).stdout.strip()
+    if not Path(out).resolve().is_relative_to(copy.resolve()):
+        raise SystemExit(f"the copy's package is not the one imported ({out}): mutants would not be tested")
+
+
+def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
+    """Test files named after the mutated module first (a mechanical guess, so that -x stops
+    early), then the whole non-DDS suite (pytest skips the files given twice)."""
+    if mutant is None:
+        return []
+    stem = Path(mutant.file).stem
+    return sorted(str(p.relative_to(copy)) for p in (copy / "test").glob(f"test_{stem}*.py"))
+
+
+def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
+            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None) -> dict:
+    name = mutant.id if mutant else "baseline"
+    record: dict = {"id": name}
+    if mutant:
+        record.update(file=mutant.file, old=mutant.old, new=mutant.new, why=mutant.why)
+    with tempfile.TemporaryDirectory(prefix=f"mut_{name}_") as tmp:
+        copy = make_copy(Path(tmp))
+        if mutant:
+            problem = apply(copy, mutant)
+            if problem:
+                record.update(status="does not apply", detail=problem)
+                return record
+        if previous is not None and previous.get("non_dds_rc") == 0 and previous.get("old") == record.get("old"):
+            record.update({k: previous[k] for k in ("non_dds_rc", "non_dds_s") if k in previous})  # --dds-only
+        else:
+            targets = list(tests) if tests else related_first(copy, mutant) + NON_DDS
+            rc, out, secs = run_pytest(python, copy, targets, timeout)
+            record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
+            if rc != 0:
+                record.update(status="killed" if mutant else "FAILED", stage="non-dds", first_failure=first_failure(out))
+                if rc not in (1,):  # not an ordinary test failure: keep the tail for a look
+                    record["tail"] = out[-1500:]
+                return record
+        if not dds:
+            record.update(status="survived", stage="non-dds only (DDS not run)")
+            return record
+        # No -x here: the DDS tests are timing-sensitive on a loaded machine, so a mutant is
+        # killed only by a DDS test that the baseline run (--baseline) passed.
+        rc, out, secs = run_pytest(python, copy, DDS, timeout, stop_first=False)
+        failures = failed_tests(out)
+        record.update(dds_rc=rc, dds_s=round(secs, 1), dds_failures=failures)
+        flaky = set(baseline_dds_failures or ())
+        new = [f for f in failures if f not in flaky]
+        if mutant is None:
+            record.update(status="passed" if rc == 0 else "dds failures", stage="non-dds + dds")
+        elif rc not in (0, 1) and not failures:
+            record.update(status="error", stage="dds", tail=out[-1500:])
+        elif new:
+            record.update(status="killed", stage="dds", first_failure=new[0])
+        else:
+            record.update(status="survived", stage="non-dds + dds"
+                          + (f" (DDS failures also failing on the baseline: {len(failures)})" if failures else ""))
+    return record
+
+
+def git_commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def data_rows(data: dict) -> dict:
+    return {r["id"]: r for r in data["mutants"]}
+
+
+def load() -> dict:
+    if OUT.is_file():
+        return json.loads(OUT.read_text())
+    return {"mutants": []}
+
+
+def save_after(data: dict, record: dict, tests: list[str]) -> None:
+    """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
+    with _lock:
+        after = data.setdefault("after", {})
+        after["tests"] = tests
+        after.setdefault("mutants", {})[record["id"]] = {k: record.get(k) for k in ("status", "first_failure", "non_dds_s")}
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+
+
+def save(data: dict, record: dict) -> None:
+    with _lock:
+        rows = [r for r in data["mutants"] if r["id"] != record["id"]]
+        rows.append(record)
+        order = {m.id: k for k, m in enumerate(MUTANTS)}
+        rows.sort(key=lambda r: order.get(r["id"], -1))
+        data["mutants"] = rows
+        counts: dict[str, int] = {}
+        for r in rows:
+            if r["id"] != "baseline":
+                counts[r["status"]] = counts.get(r["status"], 0) + 1
+        data["summary"] = counts
+        data["updated"] = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        data["commit"] = git_commit()
+        data["command"] = "nice -n 10 .venv/bin/python tools/mutation_blind.py (per mutant: pytest " \
+                          + " ".join(PYTEST[2:] + NON_DDS) + "; survivors also " + " ".join(DDS) + ")"
+        OUT.parent.mkdir(parents=True, exist_ok=True)
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--only", nargs="*", help="mutant ids to run")
+    parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
+    parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
+    parser.add_argument("--jobs", type=int, default=2, help="mutants run at once (default 2; the machine is shared)")
+    parser.add_argument("--no-dds", action="store_true", help="survivors: skip the DDS tests")
+    parser.add_argument("--baseline", action="store_true", help="run the unmutated copy only")
+    parser.add_argument("--check", action="store_true", help="only report whether each mutant applies")
+    parser.add_argument("--dds-only", action="store_true",
+                        help="only the DDS stage, for mutants recorded as surviving the non-DDS suite")
+    parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
+    parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
+    parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
+    args = parser.parse_args(argv)
+
+    chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
+    unknown = set(args.only or ()) - {m.id for m in MUTANTS}
+    if unknown:
+        parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
+    if len({m.id for m in MUTANTS}) != len(MUTANTS):
+        parser.error("duplicate mutant ids in tools/mutants_blind.py")
+    if args.check:
+        bad = 0
+        for m in chosen:
+            text = (ROOT / m.file).read_text() if (ROOT / m.file).is_file() else ""
+            n = text.count(m.old)
+            bad += n != 1
+            print(f"{m.id:28s} {'applies' if n == 1 else f'does not apply ({n} matches)'}")
+        return 1 if bad else 0
+
+    with tempfile.TemporaryDirectory(prefix="mut_check_") as tmp:
+        check_imports(args.python, make_copy(Path(tmp)))
+    data = load()
+    if args.baseline:
+        record = run_one(args.python, None, not args.no_dds, args.timeout,
+                         data_rows(data).get("baseline") if args.dds_only else None)
+        save(data, record)
+        print(json.dumps(record, indent=1))
+        return 0 if record["status"] in ("passed", "dds failures") else 1
+
+    recorded = {r["id"]: r for r in data["mutants"]}
+    if args.dds_only:
+        chosen = [m for m in chosen if recorded.get(m.id, {}).get("status") == "survived"]
+    if args.resume:
+        chosen = [m for m in chosen if recorded.get(m.id, {}).get("old") != m.old]
+
+    def job(m: Mutant) -> None:
+        if args.tests:
+            record = run_one(args.python, m, False, args.timeout, tests=args.tests)
+            save_after(data, record, args.tests)
+        else:
+            record = run_one(args.python, m, not args.no_dds, args.timeout,
+                             recorded.get(m.id) if args.dds_only else None,
+                             recorded.get("baseline", {}).get("dds_failures"))
+            save(data, record)
+        secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
+        print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
+              flush=True)
+
+    # Round robin over the files, so that an interrupted run has covered every module.
+    rank: dict[str, int] = {}
+    order = []
+    for m in chosen:
+        rank[m.file] = rank.get(m.file, -1) + 1
+        order.append((rank[m.file], m))
+    chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        list(pool.map(job, chosen))
+    print(json.dumps(data["summary"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
