@@ -32,11 +32,15 @@ class Client:
         while time.monotonic() < end:
             self.executor.spin_once(timeout_sec=0.02)
 
-    def spin_until(self, predicate: Callable[[], bool], timeout: float, what: str = "condition") -> None:
+    def spin_until(self, predicate: Callable[[], bool], timeout: float, what: str = "condition",
+                   evidence: Callable[[], str] | None = None) -> None:
+        """Spin until ``predicate()`` holds; on timeout the error names ``what`` and, if given,
+        ``evidence()`` (what was seen: enough to diagnose without a re-run)."""
         end = time.monotonic() + timeout
         while not predicate():
             if time.monotonic() > end:
-                raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
+                raise AssertionError(f"timed out after {timeout:g} s waiting for {what}"
+                                     + (f"\n{evidence()}" if evidence is not None else ""))
             self.executor.spin_once(timeout_sec=0.02)
 
     def call(self, client, request, timeout: float = 10.0):
@@ -147,7 +151,7 @@ class Rig:
         while not predicate():
             now = time.monotonic()
             if now > end:
-                raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
+                raise AssertionError(f"timed out after {timeout:g} s waiting for {what}\n{self.evidence()}")
             if now >= next_tick:
                 self.tick(extra)
                 next_tick = now + 0.1
@@ -158,6 +162,19 @@ class Rig:
         k = len(self.cycles)
         self.feed_until(lambda: len(self.cycles) >= k + n, timeout, f"{n} more cycles", extra)
         return self.cycles[k:]
+
+    def evidence(self, n: int = 12) -> str:
+        """What the controller sent lately: for a failure message (a timeout says what was seen)."""
+        lines = [f"{len(self.cycles)} cycle records, {len(self.drives)} /drive, {len(self.twists)} /cmd_vel, "
+                 f"{len(self.summaries)} summaries; scan subscribers {self.scan_pub.get_subscription_count()}, "
+                 f"odom subscribers {self.odom_pub.get_subscription_count()}"]
+        lines.append("last cycles: " + ", ".join(
+            f"{c.get('status')} v={c.get('v', float('nan')):.3f}" + (f" [{c['fault']}]" if c.get("fault") else "")
+            for c in self.cycles[-n:]))
+        lines.append("last /drive speeds: " + ", ".join(f"{m.drive.speed:.3f}" for m in self.drives[-n:]))
+        if self.summaries:
+            lines.append(f"last summary: {self.summaries[-1].get('message', self.summaries[-1])}")
+        return "\n".join(lines)
 
     def status(self) -> str:
         return self.cycles[-1]["status"] if self.cycles else ""

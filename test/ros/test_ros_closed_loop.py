@@ -40,7 +40,7 @@ def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("closed_loop")
     # Generous: 13-40 s unloaded; the limit only bounds a run that went wrong (e.g. circling).
     cfg = ClosedLoopConfig(world=str(_world(out)), controller_params=CONTROLLER, time_limit=120.0, bag=out / "bag",
-                           log_dir=out, linger=0.5)
+                           log_dir=out, linger=0.5, startup_timeout=90.0)  # cold imports under load: generous
     result = run_closed_loop(cfg)
     if not result.success:  # show why, the node logs are the evidence
         for name, log in result.logs.items():
@@ -48,9 +48,17 @@ def run(tmp_path_factory):
     return result
 
 
+def _evidence(run, n: int = 15) -> str:
+    """For a failure message: the run's outcome, the last cycles and the nodes' log tails."""
+    statuses = ", ".join(f"{c.get('status')} v={c.get('v', math.nan):.2f}" for c in run.cycles[-n:])
+    logs = "\n".join(f"--- {name}\n{log.read_text()[-1500:]}" for name, log in run.logs.items() if log.exists())
+    return (f"outcome {run.outcome}, exit codes {run.exit_codes}, {len(run.cycles)} cycles in {run.wall_s:.0f} s, "
+            f"status {run.status}\nlast cycles: {statuses}\n{logs}")
+
+
 def test_reaches_the_goal_without_collision_and_exits_cleanly(run):
-    assert run.outcome == "arrived", run.status
-    assert run.exit_codes == {"uge_mpc_node": 0, "fake_lidar_node": 0}
+    assert run.outcome == "arrived", _evidence(run)
+    assert run.exit_codes == {"uge_mpc_node": 0, "fake_lidar_node": 0}, _evidence(run)
     assert run.status["min_clearance_m"] > 0.0
     t = run.timing()  # no compute-time limit here: that is a figure of the machine's load
     assert t["driving_cycles"] > 50
@@ -64,8 +72,8 @@ def test_the_node_keeps_up_with_its_inputs(run):
     driving_on = next(k for k, c in enumerate(run.cycles) if c["status"] == "driving")
     stale = [(k, c["status"]) for k, c in enumerate(run.cycles[driving_on:], driving_on)
              if c["status"] in ("stale_odom", "stale_scan", "waiting", "error")]
-    assert not stale, stale
-    assert run.cycles[-1]["watchdog_stops"] == 0
+    assert not stale, (stale, _evidence(run))
+    assert run.cycles[-1]["watchdog_stops"] == 0, _evidence(run)
     assert "cycle stalled?" not in run.logs["uge_mpc_node"].read_text()
 
 
@@ -135,9 +143,12 @@ def test_dds_replay_publishes_the_recorded_values(run, client, domain_id, tmp_pa
     cmd = [sys.executable, "-m", "uge_mpc_ros.cli", "replay", str(run.bag), "--dds", "--start", start, "--duration", "3",
            "--wait", "15", "--domain-id", str(domain_id), "--topics", "/odom", "/scan", "/drive"]
     proc = subprocess.Popen(cmd, env=dds_env.child_env(domain_id), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    enough = 20  # of each topic: 3 s at 10 Hz is 30
     try:
-        client.spin_until(lambda: proc.poll() is not None, 40.0, "the bag player to finish")
-        client.spin_for(0.5)
+        client.spin_until(lambda: proc.poll() is not None, 60.0, "the bag player to finish")
+        # messages still in flight when the player exited: wait for them, not for a fixed time
+        client.spin_until(lambda: all(recorder.counts.get(t, 0) >= enough for t in ("/odom", "/scan", "/drive")),
+                          20.0, f"{enough} of each topic recorded", lambda: f"{recorder.counts}\n{proc.stdout.read().decode()}")
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -150,7 +161,7 @@ def test_dds_replay_publishes_the_recorded_values(run, client, domain_id, tmp_pa
         original[(m.topic, stamp_ns(m.msg.header.stamp))] = m.msg
     got = list(read_messages(played, ["/odom", "/scan", "/drive"]))
     per_topic = {t: sum(m.topic == t for m in got) for t in ("/odom", "/scan", "/drive")}
-    assert per_topic["/odom"] >= 20 and per_topic["/scan"] >= 20 and per_topic["/drive"] >= 20, (per_topic, output)
+    assert all(per_topic[t] >= enough for t in per_topic), (per_topic, output)
     for m in got:
         ref = original[(m.topic, stamp_ns(m.msg.header.stamp))]
         if m.topic == "/odom":

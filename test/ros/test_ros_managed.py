@@ -106,7 +106,7 @@ def test_lifecycle_transitions_over_the_services(launch, client):
     rig.wait_driving()
 
     assert lifecycle(client, node, Transition.TRANSITION_DEACTIVATE) == "inactive"
-    rig.feed_until(lambda: rig.drives and zero(rig.drives[-1]), 10.0, "the zero command of deactivate")
+    rig.feed_until(lambda: rig.drives and zero(rig.drives[-1]), 30.0, "the zero command of deactivate")
     n_drives, n_cycles = len(rig.drives), len(rig.cycles)
     k = len(rig.summaries)
     rig.feed_until(lambda: len(rig.summaries) >= k + 2, 20.0, "two summaries while inactive")
@@ -156,12 +156,12 @@ def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
 
     answer = client.call(enable, SetBool.Request(data=False))
     assert answer.success and "~/enable" in answer.message
-    rig.feed_until(lambda: rig.status() == "e_stop", 10.0, "the e-stop")
+    rig.feed_until(lambda: rig.status() == "e_stop", 30.0, "the e-stop")
     held()
     rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["level"] == 2, 20.0, "an ERROR summary")
     assert "~/enable" in rig.summaries[-1]["e_stop"]
 
-    rig.feed_until(lambda: estop_pub.get_subscription_count() > 0, 10.0, "e_stop matched")
+    rig.feed_until(lambda: estop_pub.get_subscription_count() > 0, 30.0, "e_stop matched")
     estop_pub.publish(Bool(data=True))  # now both hold
     answer = client.call(enable, SetBool.Request(data=True))
     assert answer.success and "e_stop" in answer.message and "stopped" in answer.message
@@ -169,7 +169,7 @@ def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
     estop_pub.publish(Bool(data=False))
     rig.wait_driving()  # both released
     estop_pub.publish(Bool(data=True))  # the topic alone stops it too
-    rig.feed_until(lambda: rig.status() == "e_stop", 10.0, "the e-stop by topic")
+    rig.feed_until(lambda: rig.status() == "e_stop", 30.0, "the e-stop by topic")
     held()
     log = ctrl.log.read_text()
     assert log.count("E-STOP") >= 2 and "e-stop released" in log

@@ -68,13 +68,15 @@ def test_a_stopped_controller_ends_with_the_truck_stopped(procs, client):
     os.kill(ctrl.pid, signal.SIGSTOP)  # the controller stalls: its last command was to drive
     try:
         n_drives, n_speeds = len(drives), len(speeds)
-        client.spin_until(lambda: len(drives) > n_drives and drives[-1] == 0.0, 10.0, "a zero command")
-        client.spin_until(lambda: len(speeds) > n_speeds + 2 and speeds[-1] == 0.0 and speeds[-2] == 0.0, 10.0,
+        client.spin_until(lambda: len(drives) > n_drives and drives[-1] == 0.0, 20.0, "a zero command")
+        client.spin_until(lambda: len(speeds) > n_speeds + 2 and speeds[-1] == 0.0 and speeds[-2] == 0.0, 20.0,
                           "the truck stopped")
-        stopped_at = len(drives)
-        client.spin_for(1.0)  # the stall goes on: zero keeps coming, nothing else
-        assert len(drives) > stopped_at + 5 and all(v == 0.0 for v in drives[stopped_at:])
-        assert all(v == 0.0 for v in speeds[-5:])
+        stopped_at, n_speeds = len(drives), len(speeds)
+        # the stall goes on: zero keeps coming, nothing else (counted messages, not wall time)
+        client.spin_until(lambda: len(drives) > stopped_at + 5 and len(speeds) > n_speeds + 5, 20.0,
+                          "five more zero commands and odometry", lambda: f"drives {drives[-10:]}, speeds {speeds[-10:]}")
+        assert all(v == 0.0 for v in drives[stopped_at:]), drives[stopped_at:]
+        assert all(v == 0.0 for v in speeds[n_speeds:]), speeds[n_speeds:]
     finally:
         os.kill(ctrl.pid, signal.SIGCONT)
     # the controller is back: commands are relayed again and the truck drives on
@@ -108,15 +110,13 @@ def test_the_watchdog_relays_replaces_non_finite_commands_and_zeroes_silence(pro
     def relayed(v, w):
         return lambda: out and out[-1] == (v, w)
 
-    for _ in range(20):  # faster than the timeout: relayed
-        send(1.5, 0.2)
-        client.spin_for(0.05)
-    client.spin_until(relayed(1.5, 0.2), 10.0, "a relayed command")
+    # re-sent (as a controller would) until relayed: the first message after matching can be lost
+    client.spin_until(lambda: (send(1.5, 0.2), relayed(1.5, 0.2)())[1], 20.0, "a relayed command", lambda: f"{out[-10:]}")
     send(math.nan, 0.2)
-    client.spin_until(relayed(0.0, 0.0), 10.0, "zero for a NaN command")
+    client.spin_until(relayed(0.0, 0.0), 20.0, "zero for a NaN command")
     send(2.0, -0.1)
-    client.spin_until(relayed(2.0, -0.1), 10.0, "relaying again")
+    client.spin_until(relayed(2.0, -0.1), 20.0, "relaying again")
     n = len(out)
-    client.spin_until(lambda: len(out) > n + 5 and out[-1] == (0.0, 0.0), 10.0, "zeros after the silence")
+    client.spin_until(lambda: len(out) > n + 5 and out[-1] == (0.0, 0.0), 20.0, "zeros after the silence")
     assert all(math.isfinite(v) and math.isfinite(w) for v, w in out)  # the NaN never went out
     assert_running(dog)

@@ -47,8 +47,12 @@ def test_ticks_while_the_starting_thread_is_blocked_and_stops_for_good():
     blocker.join()
     safety.stop()
     assert not safety.running
+    # stopped for good: the loop's thread has ended (a loop still running could tick again; no
+    # fixed sleep needed to see that)
+    safety._thread.join(TIMEOUT)
+    assert not safety._thread.is_alive()
     ticks, summaries = checks.ticks, checks.summaries
-    time.sleep(0.1)  # ten periods: a loop still running would have ticked
+    safety.stop()  # a second stop is harmless
     assert (checks.ticks, checks.summaries) == (ticks, summaries)
     assert checks.errors == []
 
