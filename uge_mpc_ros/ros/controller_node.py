@@ -74,6 +74,19 @@ def _qos_text(qos: QoSProfile) -> str:
     return f"reliability {qos.reliability.name.lower()}, durability {qos.durability.name.lower()}, depth {qos.depth}"
 
 
+def limited_from(sent: np.ndarray, command: np.ndarray, vehicle, period: float) -> np.ndarray:
+    """``command`` within one period's max_accel and max_steer_rate of ``sent`` (speeding up
+    and steering only: braking towards zero is never held back)."""
+    v0, d0 = float(sent[0]), float(sent[1])
+    v, d = float(command[0]), float(command[1])
+    dv, dd = vehicle.max_accel * period, vehicle.max_steer_rate * period
+    if v > v0 >= 0.0 or (v > v0 and v > 0.0):
+        v = min(v, max(v0, 0.0) + dv)
+    elif v < v0 <= 0.0 or (v < v0 and v < 0.0):
+        v = max(v, min(v0, 0.0) - dv)
+    return np.array([v, min(max(d, d0 - dd), d0 + dd)])
+
+
 class ControllerNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NAME)
@@ -460,11 +473,17 @@ class ControllerNode(LifecycleNode):
             # also covers a cycle that started before the stop arrived: brake at emergency_decel
             command, accel, steer_rate = self._estop_command()
         with self._cmd_lock:
+            outside = self._sent_outside_cycle if from_cycle else None
+            if outside is not None:
+                # sent while this cycle computed (the watchdog's zero beside a stalled cycle): the
+                # cycle shaped its command from the one before, so limit it again from the one sent
+                command = limited_from(outside, command, vehicle, 1.0 / self.rate if self.rate > 0 else 0.1)
             self.cmd_pub.publish(cv.twist_msg(command, vehicle.wheelbase))
             self.drive_pub.publish(cv.drive_msg(command, now, acceleration=accel, steering_rate=steer_rate))
-            # a command sent outside the cycle (watchdog, deactivate, e-stop): the next cycle's rate
-            # limits start from it, not from what the cycle published last
-            self._sent_outside_cycle = None if from_cycle else np.asarray(command, float).copy()
+            # a command sent outside the cycle (watchdog, deactivate, e-stop), or a cycle's limited
+            # from one: the next cycle's rate limits start from it, not from the cycle's own
+            self._sent_outside_cycle = (None if outside is None else np.asarray(command, float).copy()) \
+                if from_cycle else np.asarray(command, float).copy()
             self._last_sent = np.asarray(command, float).copy()
             if from_cycle:
                 self._last_cycle_steady = self.steady.now().nanoseconds

@@ -1,0 +1,69 @@
+"""The watchdog's zero and a stalled cycle, in the node (in this process, no DDS peers): a zero
+sent while a cycle computes must be the start of that cycle's rate limits, and of the next's.
+
+Found by the 20-runs check (issue 15, item 7) on a loaded machine: the watchdog sent zero during
+a 275 ms cycle, then the cycle published the command it had shaped from the speed before the
+zero. With a faster truck that is a jump from 0 to well beyond max_accel x period."""
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros.lidar import LidarConfig
+from uge_mpc_ros.ros import conversions as cv
+
+
+@pytest.fixture
+def node(domain_id):
+    import rclpy
+
+    from uge_mpc_ros.ros.controller_node import ControllerNode
+
+    rclpy.init(domain_id=domain_id)
+    n = None
+    try:
+        n = ControllerNode()
+        n.safety.stop()  # the test calls the watchdog's tick itself, at the moment it needs
+        yield n
+    finally:
+        if n is not None:
+            n.destroy_node()
+        rclpy.try_shutdown()
+
+
+def test_a_watchdog_zero_during_a_cycle_limits_that_cycle_and_the_next(node, monkeypatch):
+    sent = []
+    real_publish = node.drive_pub.publish
+    monkeypatch.setattr(node.drive_pub, "publish", lambda m: (sent.append(cv.command_of_drive(m)), real_publish(m)))
+    node._on_goal(cv.goal_pose_msg(np.array([15.0, 0.0]), 0))
+    lidar, pose = LidarConfig(), np.zeros(3)
+
+    def cycle() -> np.ndarray:
+        now = node.get_clock().now().nanoseconds
+        node._on_odom(cv.odom_msg(pose, 0.0, 0.0, now))
+        node._on_scan(cv.scan_msg(np.full(lidar.num_beams, np.inf), lidar, now))
+        node._on_timer()
+        return sent[-1]
+
+    for _ in range(8):  # accelerating on an open field (3 m/s^2 x 0.1 s a cycle)
+        before = cycle()
+    assert before[0] > 1.0, sent  # driving: the cycle would go on from here
+
+    vehicle, period = node.navigator.settings.vehicle, 0.1
+    real_cycle = node.navigator.cycle
+
+    def stalled(now_ns):  # the cycle takes longer than watchdog_timeout: the watchdog's tick meanwhile
+        node._last_cycle_steady -= int(1e9)
+        node._on_watchdog()
+        return real_cycle(now_ns)
+
+    monkeypatch.setattr(node.navigator, "cycle", stalled)
+    after = cycle()
+    monkeypatch.setattr(node.navigator, "cycle", real_cycle)
+    zero = sent[-2]
+    assert zero[0] == 0.0 and zero[1] == before[1], sent[-3:]  # the watchdog's stop, steering held
+    tol = 1e-6  # /drive is float32
+    assert after[0] <= vehicle.max_accel * period + tol, sent[-3:]
+    assert abs(after[1] - zero[1]) <= vehicle.max_steer_rate * period + tol, sent[-3:]
+    nxt = cycle()  # the next cycle goes on from what was published, not from its own plan
+    assert nxt[0] - after[0] <= vehicle.max_accel * period + tol, sent[-4:]
+    assert nxt[0] > after[0]  # and it does go on
