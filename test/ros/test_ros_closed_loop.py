@@ -136,9 +136,12 @@ def test_the_live_run_keeps_the_rate_limits_and_brakes_hard_only_in_emergencies(
         assert abs(after[1] - before[1]) <= vehicle.max_steer_rate * period + tol, (before, after)
     cycles = [c for c in bag.cycles if "emergency" in c]
     assert len(cycles) > 50
-    for before, after in zip(cycles, cycles[1:]):
-        limit = (vehicle.emergency_decel if after["emergency"] else vehicle.max_decel) * period
-        assert before["v"] - after["v"] <= limit + tol, (before, after)
+    # each cycle from the command in effect when it ran (prev_v: the last one sent, also when
+    # that was the watchdog's zero or a cycle's command limited from it)
+    for c in cycles:
+        limit = (vehicle.emergency_decel if c["emergency"] else vehicle.max_decel) * period
+        assert c["prev_v"] - c["v"] <= limit + tol, c
+        assert c["v"] - c["prev_v"] <= vehicle.max_accel * period + tol, c
 
 
 def test_offline_replay_of_the_run_reproduces_its_commands(run):
