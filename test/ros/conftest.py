@@ -21,8 +21,11 @@ MODULES = {"controller": CONTROLLER_MODULE, "fake_lidar": FAKE_LIDAR_MODULE}
 
 
 @pytest.fixture
-def domain_id() -> int:
-    return dds_env.force_here(dds_env.random_domain_id())
+def domain_id():
+    """A domain of this test's own: reserved on the machine, released after the test."""
+    domain = dds_env.force_here(dds_env.random_domain_id())
+    yield domain
+    dds_env.release_domain_id(domain)
 
 
 @pytest.fixture

@@ -104,7 +104,8 @@ class Rig:
         self.clock_pub = node.create_publisher(Clock, "/clock", 10) if sim_clock else None
         self.sim_ns = int(sim_start_s * 1e9) if sim_clock else None
         self.drives, self.twists, self.cycles, self.summaries = [], [], [], []
-        node.create_subscription(AckermannDriveStamped, f"{ns}/drive", self.drives.append, 50)
+        self.drive_topic = f"{ns}/drive"
+        node.create_subscription(AckermannDriveStamped, self.drive_topic, self.drives.append, 50)
         node.create_subscription(Twist, f"{ns}/cmd_vel", self.twists.append, 50)
         node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 50)
         self.pose = np.zeros(3)
@@ -167,7 +168,8 @@ class Rig:
         """What the controller sent lately: for a failure message (a timeout says what was seen)."""
         lines = [f"{len(self.cycles)} cycle records, {len(self.drives)} /drive, {len(self.twists)} /cmd_vel, "
                  f"{len(self.summaries)} summaries; scan subscribers {self.scan_pub.get_subscription_count()}, "
-                 f"odom subscribers {self.odom_pub.get_subscription_count()}"]
+                 f"odom subscribers {self.odom_pub.get_subscription_count()}, /drive publishers "
+                 f"{self.client.node.count_publishers(self.drive_topic)} (more than one: another run on this domain?)"]
         lines.append("last cycles: " + ", ".join(
             f"{c.get('status')} v={c.get('v', float('nan')):.3f}" + (f" [{c['fault']}]" if c.get("fault") else "")
             for c in self.cycles[-n:]))

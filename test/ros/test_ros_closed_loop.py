@@ -94,7 +94,8 @@ def test_cmd_vel_and_drive_are_consistent_finite_and_within_limits(run):
     twists, drives = [], []
     for m in read_messages(run.bag, ["/cmd_vel", "/drive"]):
         (twists if m.topic == "/cmd_vel" else drives).append((m.log_ns, m.msg))
-    assert len(drives) > 50 and abs(len(twists) - len(drives)) <= 2
+    # (one controller publishes both: unequal counts were another run's node on this domain)
+    assert len(drives) > 50 and abs(len(twists) - len(drives)) <= 2, (len(twists), len(drives))
     moving = 0
     # cmd_vel and drive are published one after the other under one lock (cycle, watchdog and
     # stops alike), so the k-th of each belong together; pairing by nearest time mixed a watchdog

@@ -234,7 +234,7 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
     world_path = resolve_world_path(cfg.world)
     world = World.load(world_path)  # fail here, with the file's message, not in a child
     goal = world.goals[cfg.goal_index]
-    domain = dds_env.force_here(cfg.domain_id)
+    domain = dds_env.force_here(cfg.domain_id)  # None: one reserved for this run, released at its end
     env = dds_env.child_env(domain)
     # The goal is sent on /goal_pose once everything is connected (see below).
     controller_params = {"goal_enabled": False, "goal_radius": float(world.goal_radius), **cfg.controller_params}
@@ -334,5 +334,7 @@ def run_closed_loop(cfg: ClosedLoopConfig) -> ClosedLoopResult:
             recorder.close()
             counts = dict(recorder.counts)
         supervisor.close()
+        if cfg.domain_id is None:
+            dds_env.release_domain_id(domain)
     return ClosedLoopResult(outcome, status, cycles, np.array(poses).reshape(-1, 3), exit_codes,
                             time.monotonic() - start, domain, cfg.bag, counts, logs)
