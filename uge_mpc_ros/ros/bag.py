@@ -99,7 +99,11 @@ def qos_for(topic: str, publisher: bool = False):
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
     if topic == "/scan":
-        return qos_profile_sensor_data
+        if publisher:
+            return qos_profile_sensor_data
+        # best effort, as the drivers offer, but a deep queue: with the sensor profile's 5 a busy
+        # recorder lost 40 of 179 scans, 29 of them fused by the node (replay then differs)
+        return QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
     if topic in LATCHED:  # a recorder keeps a few, so that none is overwritten before it is written
         return QoSProfile(depth=1 if publisher else 100 if topic == "/tf_static" else 10,
                           reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
