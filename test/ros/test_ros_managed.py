@@ -325,11 +325,13 @@ def test_goal_status_is_latched_and_follows_the_goal(launch, client):
 
 
 def test_diagnostics_levels_and_the_one_hertz_summary(launch, client):
-    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], **GOAL)
+    # a small budget: an OK summary needs a second without a deadline miss, rare on a loaded machine
+    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], sample_budget=128,
+                  **GOAL)
     rig = Rig(client)
     rig.wait_connected()
     rig.wait_driving()
-    rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["message"].startswith("OK"), 20.0, "an OK summary")
+    rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["message"].startswith("OK"), 90.0, "an OK summary")
     s = rig.summaries[-1]
     assert s["name"] == "truck_ctrl: summary" and s["hardware_id"] == "/truck_ctrl"  # diagnostic_updater's naming
     assert int(s["cycles_last_period"]) >= 1 and s["lifecycle_state"] == "active" and s["goal_state"] == "active"

@@ -38,9 +38,11 @@ class Listener:
 
     def __init__(self, client):
         self.drives, self.twists, self.cycles = [], [], []
-        client.node.create_subscription(AckermannDriveStamped, "/drive", self.drives.append, 10)
-        client.node.create_subscription(Twist, "/cmd_vel", self.twists.append, 10)
-        client.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 10)
+        # deep queues: a test process starved by the machine's load must not lose commands (the
+        # k-th /drive and /cmd_vel are paired below)
+        client.node.create_subscription(AckermannDriveStamped, "/drive", self.drives.append, 100)
+        client.node.create_subscription(Twist, "/cmd_vel", self.twists.append, 100)
+        client.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 100)
 
     def _on_diag(self, msg) -> None:
         rec = parse_diagnostics(msg)  # None for the 1 Hz summary
@@ -137,7 +139,7 @@ def test_live_commands_agree_and_visualisation_is_published(launch, client):
     # Every stream asserted on below is waited for: subscriptions made after the nodes started
     # match at their own pace (discovery), so none may be assumed to have data yet.
     client.spin_until(lambda: sum(m.drive.speed > 0.1 for m in seen.drives) >= 20 and len(seen.twists) >= 20
-                      and all(got[k] for k in ("costmap", "plan", "markers", "odom")), 40.0,
+                      and all(got[k] for k in ("costmap", "plan", "markers", "odom")), 90.0,
                       "20 moving commands, as many twists, a plan, markers, a costmap and odometry")
     # Same QoS, same publisher order per cycle: the k-th of each belong together, except that one
     # stream may have started a message earlier; align on the best offset.
