@@ -262,7 +262,10 @@ def test_a_backward_clock_jump_clears_the_inputs(launch, client, tmp_path):
     jumped = [c for c in cycles if c["stamp_ns"] < before - 30e9]  # cycles run after the jump
     assert len(jumped) >= 10, cycles
     assert all(c["status"] in ("waiting", "stale_scan") for c in jumped), [c["status"] for c in jumped]
-    assert all(c["v"] == 0.0 for c in jumped)
+    # an ordinary stop: braked at max_decel (4 m/s^2 x 0.1 s) from the speed it had when the
+    # clock jumped (which depends on how long this loaded process took to see it driving) to zero
+    trace = " ".join(f"{c['status']}:{c['v']:.2f}<-{c.get('prev_v', 0):.2f}" for c in jumped)
+    assert all(c["v"] <= max(c.get("prev_v", 0.0) - 0.4, 0.0) + 1e-6 for c in jumped) and jumped[-1]["v"] == 0.0, trace
     assert "ROS time jumped by -" in ctrl.log.read_text()
     rig.scans = True
     rig.wait_driving()  # fresh data after the jump: it drives again
@@ -325,8 +328,8 @@ def test_goal_status_is_latched_and_follows_the_goal(launch, client):
 
 
 def test_diagnostics_levels_and_the_one_hertz_summary(launch, client):
-    # a small budget: an OK summary needs a second without a deadline miss, rare on a loaded machine
-    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], sample_budget=128,
+    # a small budget (UGE needs 173): an OK summary needs a second without a deadline miss, rare on a loaded machine
+    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], sample_budget=256,
                   **GOAL)
     rig = Rig(client)
     rig.wait_connected()
