@@ -67,3 +67,19 @@ def test_a_watchdog_zero_during_a_cycle_limits_that_cycle_and_the_next(node, mon
     nxt = cycle()  # the next cycle goes on from what was published, not from its own plan
     assert nxt[0] - after[0] <= vehicle.max_accel * period + tol, sent[-4:]
     assert nxt[0] > after[0]  # and it does go on
+
+
+def test_limited_from_speeds_up_within_max_accel_and_never_rises_while_braking():
+    from uge_mpc_ros.dynamics import VehicleConfig
+    from uge_mpc_ros.ros.controller_node import limited_from
+
+    vehicle, period = VehicleConfig(), 0.1  # 3 m/s^2, 3 rad/s: 0.3 m/s and 0.3 rad a period
+    zero = np.array([0.0, 0.1])
+    got = limited_from(zero, np.array([1.9, 0.5]), vehicle, period, in_effect=np.array([1.6, 0.4]))
+    assert got == pytest.approx([0.3, 0.4])  # speeding up: 0.3 from the zero; steering 0.3 from 0.1
+    # braking from 0.8 to 0.4 after the watchdog's zero: stays at zero, not 0 -> 0.3
+    got = limited_from(zero, np.array([0.4, 0.1]), vehicle, period, in_effect=np.array([0.8, 0.1]))
+    assert got == pytest.approx([0.0, 0.1])
+    # braking towards a speed below the one sent is never held back
+    got = limited_from(np.array([1.0, 0.0]), np.array([0.6, 0.0]), vehicle, period, in_effect=np.array([1.0, 0.0]))
+    assert got == pytest.approx([0.6, 0.0])

@@ -74,12 +74,16 @@ def _qos_text(qos: QoSProfile) -> str:
     return f"reliability {qos.reliability.name.lower()}, durability {qos.durability.name.lower()}, depth {qos.depth}"
 
 
-def limited_from(sent: np.ndarray, command: np.ndarray, vehicle, period: float) -> np.ndarray:
+def limited_from(sent: np.ndarray, command: np.ndarray, vehicle, period: float,
+                 in_effect: np.ndarray | None = None) -> np.ndarray:
     """``command`` within one period's max_accel and max_steer_rate of ``sent`` (speeding up
-    and steering only: braking towards zero is never held back)."""
+    and steering only: braking towards zero is never held back). A command that brakes from
+    ``in_effect`` (the one it was shaped from) does not rise above ``sent`` either."""
     v0, d0 = float(sent[0]), float(sent[1])
     v, d = float(command[0]), float(command[1])
     dv, dd = vehicle.max_accel * period, vehicle.max_steer_rate * period
+    if in_effect is not None and abs(v) <= abs(float(in_effect[0])) and v * v0 >= 0.0:
+        dv = 0.0  # braking: from what was sent, never up again
     if v > v0 >= 0.0 or (v > v0 and v > 0.0):
         v = min(v, max(v0, 0.0) + dv)
     elif v < v0 <= 0.0 or (v < v0 and v < 0.0):
@@ -408,8 +412,8 @@ class ControllerNode(LifecycleNode):
             return
         if dirty:
             self.config_pub.publish(String(data=cv.config_json(self.values, now)))
-        self._publish_command(cycle.command, now, from_cycle=True,
-                              limits=(cycle.acceleration, cycle.steering_rate), shaped_estop=cycle.status == "e_stop")
+        self._publish_command(cycle.command, now, from_cycle=True, limits=(cycle.acceleration, cycle.steering_rate),
+                              shaped_estop=cycle.status == "e_stop", in_effect=cycle.command_in_effect)
         if self.values["diagnostics"]:
             nav = self.navigator
             totals = {"cycles": nav.cycles, "deadline_misses": nav.misses,
@@ -462,7 +466,8 @@ class ControllerNode(LifecycleNode):
             self.get_logger().warning(text)
 
     def _publish_command(self, command: np.ndarray, now: int, from_cycle: bool = False,
-                         limits: tuple[float, float] | None = None, shaped_estop: bool = False) -> None:
+                         limits: tuple[float, float] | None = None, shaped_estop: bool = False,
+                         in_effect: np.ndarray | None = None) -> None:
         """Publish on cmd_vel and drive. Cycle commands come shaped by the navigator's command stage
         (rate limits); a zero sent from anywhere else (deactivate, watchdog, shutdown) carries
         max_decel in drive.acceleration, so the drive knows how hard it may brake."""
@@ -477,7 +482,7 @@ class ControllerNode(LifecycleNode):
             if outside is not None:
                 # sent while this cycle computed (the watchdog's zero beside a stalled cycle): the
                 # cycle shaped its command from the one before, so limit it again from the one sent
-                command = limited_from(outside, command, vehicle, 1.0 / self.rate if self.rate > 0 else 0.1)
+                command = limited_from(outside, command, vehicle, 1.0 / self.rate if self.rate > 0 else 0.1, in_effect)
             self.cmd_pub.publish(cv.twist_msg(command, vehicle.wheelbase))
             self.drive_pub.publish(cv.drive_msg(command, now, acceleration=accel, steering_rate=steer_rate))
             # a command sent outside the cycle (watchdog, deactivate, e-stop), or a cycle's limited
