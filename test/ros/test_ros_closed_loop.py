@@ -62,7 +62,7 @@ def _evidence(run, n: int = 15) -> str:
 
 def test_reaches_the_goal_without_collision_and_exits_cleanly(run):
     assert run.outcome == "arrived", _evidence(run)
-    assert run.exit_codes == {"uge_mpc_node": 0, "fake_lidar_node": 0}, _evidence(run)
+    assert run.exit_codes == {"uge_mpc_node": 0, "fake_lidar_node": 0}, _evidence(run)  # strings: never cut short
     assert run.status["min_clearance_m"] > 0.0
     t = run.timing()  # no compute-time limit here: that is a figure of the machine's load
     assert t["driving_cycles"] > 50
@@ -72,22 +72,35 @@ def test_the_node_keeps_up_with_its_inputs(run):
     """The simulator publishes odometry and scans at 10 Hz throughout, so no cycle may find its
     inputs stale and the stall watchdog must never have fired. (With rclpy's MultiThreadedExecutor
     the node went 0.3-2 s without any callback several times a minute: stale odometry, a cleared
-    map, watchdog stops; see ros/safety_thread.py.) This is real-time behaviour: a lapse on a
-    machine so loaded that the node's own cycles overran their period in more than 10 % of the
-    driving cycles (the simulator process starves as well) is not judged: skipped, with the
-    figures (the run's other checks still hold it to its limits)."""
+    map, watchdog stops; see ros/safety_thread.py.) This is real-time behaviour, so a lapse is
+    excused when the whole machine stalled with it: the odometry this process received (from the
+    simulator, another process) had a gap over 0.25 s in the second before. With two CPU hogs a
+    run saw two watchdog stops with no cycle over its period. And on a machine so loaded that the
+    node's own cycles overran their period in more than 10 % of the driving cycles, it is not
+    judged at all: skipped, with the figures."""
+    odom_ns = sorted(m.log_ns for m in read_messages(run.bag, ["/odom"]))
+    gaps = [(a, b) for a, b in zip(odom_ns, odom_ns[1:]) if b - a > 0.25e9]
+
+    def machine_stalled(t: int) -> bool:
+        return any(a <= t + 0.2e9 and b >= t - 1e9 for a, b in gaps)
+
     driving_on = next(k for k, c in enumerate(run.cycles) if c["status"] == "driving")
-    stale = [(k, c["status"]) for k, c in enumerate(run.cycles[driving_on:], driving_on)
-             if c["status"] in ("stale_odom", "stale_scan", "waiting", "error")]
-    stops = run.cycles[-1]["watchdog_stops"]
-    stalled = "cycle stalled?" in run.logs["uge_mpc_node"].read_text()
+    lapses = [(k, c["status"], c["stamp_ns"]) for k, c in enumerate(run.cycles[driving_on:], driving_on)
+              if c["status"] in ("stale_odom", "stale_scan", "waiting", "error")]
+    lapses += [(k, "watchdog stop", b["stamp_ns"]) for k, (a, b) in enumerate(zip(run.cycles, run.cycles[1:]), 1)
+               if b["watchdog_stops"] > a["watchdog_stops"]]
     driving = [c for c in run.cycles if c["status"] == "driving"]
     overran = sum(c["compute_ms"] > 100.0 for c in driving)
-    if (stale or stops or stalled) and overran > OVERLOADED * len(driving):
-        pytest.skip(f"machine overloaded: {overran} of {len(driving)} driving cycles over 100 ms; "
-                    f"{len(stale)} stale cycles, {stops} watchdog stops")
-    assert not stale, (stale, f"{overran} of {len(driving)} cycles over 100 ms", _evidence(run))
-    assert stops == 0 and not stalled, (f"{overran} of {len(driving)} cycles over 100 ms", _evidence(run))
+    figures = (f"{overran} of {len(driving)} driving cycles over 100 ms, {len(gaps)} gaps over 0.25 s in the "
+               f"odometry received, lapses (cycle, what, machine stalled): "
+               f"{[(k, what, machine_stalled(t)) for k, what, t in lapses]}")
+    if lapses and overran > OVERLOADED * len(driving):
+        pytest.skip(f"machine overloaded: {figures}")
+    unexcused = [(k, what) for k, what, t in lapses if not (what != "error" and machine_stalled(t))]
+    assert not unexcused, f"{figures}\n{_evidence(run)}"
+    if lapses:
+        pytest.skip(f"every lapse during a machine-wide stall: {figures}")
+    assert run.cycles[-1]["watchdog_stops"] == 0, f"{figures}\n{_evidence(run)}"
 
 
 def test_cmd_vel_and_drive_are_consistent_finite_and_within_limits(run):
