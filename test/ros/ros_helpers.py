@@ -170,6 +170,7 @@ class Rig:
                  f"{len(self.summaries)} summaries; scan subscribers {self.scan_pub.get_subscription_count()}, "
                  f"odom subscribers {self.odom_pub.get_subscription_count()}, /drive publishers "
                  f"{self.client.node.count_publishers(self.drive_topic)} (more than one: another run on this domain?)"]
+        lines.append(f"nodes on this domain: {self.graph()}")
         lines.append("last cycles: " + ", ".join(
             f"{c.get('status')} v={c.get('v', float('nan')):.3f}" + (f" [{c['fault']}]" if c.get("fault") else "")
             for c in self.cycles[-n:]))
@@ -177,6 +178,10 @@ class Rig:
         if self.summaries:
             lines.append(f"last summary: {self.summaries[-1].get('message', self.summaries[-1])}")
         return "\n".join(lines)
+
+    def graph(self) -> list[str]:
+        """The nodes on this domain: a second controller is another run that drew the same id."""
+        return sorted(f"{ns.rstrip('/')}/{name}" for name, ns in self.client.node.get_node_names_and_namespaces())
 
     def status(self) -> str:
         return self.cycles[-1]["status"] if self.cycles else ""

@@ -185,7 +185,7 @@ def test_overrunning_cycles_are_counted_and_not_queued(launch, client):
     # No burst of queued cycles once fast again: by the node's own stamps, at most one cycle per
     # period (rcl skips missed periods), whatever the machine's load did to their spacing.
     span_s = (cycles[-1]["stamp_ns"] - cycles[0]["stamp_ns"]) * 1e-9
-    assert len(cycles) - 1 <= span_s / 0.1 + 1.0, (len(cycles), span_s)
+    assert len(cycles) - 1 <= span_s / 0.1 + 1.0, f"{len(cycles)} cycles in {span_s:.3f} s; nodes {rig.graph()}"
     assert all(c["rollouts"] <= 512 for c in cycles)
     assert_running(ctrl)
 
