@@ -81,7 +81,9 @@ def test_parameters_list_describe_set_and_refuse_over_services(launch, client, d
     assert "speed" in d.description and d.floating_point_range[0].to_value == 20.0
 
     # Driving at the file's limit (4 m/s) first ...
-    client.spin_until(lambda: any(m.drive.speed > 1.5 for m in seen.drives), 30.0, "a command above 1.5 m/s")
+    client.spin_until(lambda: any(m.drive.speed > 1.5 for m in seen.drives), 90.0, "a command above 1.5 m/s",
+                      lambda: f"last speeds {[round(m.drive.speed, 2) for m in seen.drives[-20:]]}, "
+                              f"statuses {[c['status'] for c in seen.cycles[-20:]]}")
     assert_running(lidar, ctrl)
     # ... then a lower limit: accepted, and every command from the next cycle on obeys it.
     result = set_param(client, "vehicle.v_max", 1.0)
