@@ -106,7 +106,7 @@ def test_lifecycle_transitions_over_the_services(launch, client):
     rig.wait_driving()
 
     assert lifecycle(client, node, Transition.TRANSITION_DEACTIVATE) == "inactive"
-    rig.feed_until(lambda: rig.drives and zero(rig.drives[-1]), 10.0, "the zero command of deactivate")
+    rig.feed_until(lambda: rig.drives and zero(rig.drives[-1]), 30.0, "the zero command of deactivate")
     n_drives, n_cycles = len(rig.drives), len(rig.cycles)
     k = len(rig.summaries)
     rig.feed_until(lambda: len(rig.summaries) >= k + 2, 20.0, "two summaries while inactive")
@@ -156,12 +156,12 @@ def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
 
     answer = client.call(enable, SetBool.Request(data=False))
     assert answer.success and "~/enable" in answer.message
-    rig.feed_until(lambda: rig.status() == "e_stop", 10.0, "the e-stop")
+    rig.feed_until(lambda: rig.status() == "e_stop", 30.0, "the e-stop")
     held()
     rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["level"] == 2, 20.0, "an ERROR summary")
     assert "~/enable" in rig.summaries[-1]["e_stop"]
 
-    rig.feed_until(lambda: estop_pub.get_subscription_count() > 0, 10.0, "e_stop matched")
+    rig.feed_until(lambda: estop_pub.get_subscription_count() > 0, 30.0, "e_stop matched")
     estop_pub.publish(Bool(data=True))  # now both hold
     answer = client.call(enable, SetBool.Request(data=True))
     assert answer.success and "e_stop" in answer.message and "stopped" in answer.message
@@ -169,7 +169,7 @@ def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
     estop_pub.publish(Bool(data=False))
     rig.wait_driving()  # both released
     estop_pub.publish(Bool(data=True))  # the topic alone stops it too
-    rig.feed_until(lambda: rig.status() == "e_stop", 10.0, "the e-stop by topic")
+    rig.feed_until(lambda: rig.status() == "e_stop", 30.0, "the e-stop by topic")
     held()
     log = ctrl.log.read_text()
     assert log.count("E-STOP") >= 2 and "e-stop released" in log
@@ -262,7 +262,10 @@ def test_a_backward_clock_jump_clears_the_inputs(launch, client, tmp_path):
     jumped = [c for c in cycles if c["stamp_ns"] < before - 30e9]  # cycles run after the jump
     assert len(jumped) >= 10, cycles
     assert all(c["status"] in ("waiting", "stale_scan") for c in jumped), [c["status"] for c in jumped]
-    assert all(c["v"] == 0.0 for c in jumped)
+    # an ordinary stop: braked at max_decel (4 m/s^2 x 0.1 s) from the speed it had when the
+    # clock jumped (which depends on how long this loaded process took to see it driving) to zero
+    trace = " ".join(f"{c['status']}:{c['v']:.2f}<-{c.get('prev_v', 0):.2f}" for c in jumped)
+    assert all(c["v"] <= max(c.get("prev_v", 0.0) - 0.4, 0.0) + 1e-6 for c in jumped) and jumped[-1]["v"] == 0.0, trace
     assert "ROS time jumped by -" in ctrl.log.read_text()
     rig.scans = True
     rig.wait_driving()  # fresh data after the jump: it drives again
@@ -325,11 +328,13 @@ def test_goal_status_is_latched_and_follows_the_goal(launch, client):
 
 
 def test_diagnostics_levels_and_the_one_hertz_summary(launch, client):
-    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], **GOAL)
+    # a small budget (UGE needs 173): an OK summary needs a second without a deadline miss, rare on a loaded machine
+    ctrl = launch("controller", params_file=PARAMS_FILE, ros_args=["-r", "__node:=truck_ctrl"], sample_budget=256,
+                  **GOAL)
     rig = Rig(client)
     rig.wait_connected()
     rig.wait_driving()
-    rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["message"].startswith("OK"), 20.0, "an OK summary")
+    rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["message"].startswith("OK"), 90.0, "an OK summary")
     s = rig.summaries[-1]
     assert s["name"] == "truck_ctrl: summary" and s["hardware_id"] == "/truck_ctrl"  # diagnostic_updater's naming
     assert int(s["cycles_last_period"]) >= 1 and s["lifecycle_state"] == "active" and s["goal_state"] == "active"

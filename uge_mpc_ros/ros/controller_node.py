@@ -74,6 +74,23 @@ def _qos_text(qos: QoSProfile) -> str:
     return f"reliability {qos.reliability.name.lower()}, durability {qos.durability.name.lower()}, depth {qos.depth}"
 
 
+def limited_from(sent: np.ndarray, command: np.ndarray, vehicle, period: float,
+                 in_effect: np.ndarray | None = None) -> np.ndarray:
+    """``command`` within one period's max_accel and max_steer_rate of ``sent`` (speeding up
+    and steering only: braking towards zero is never held back). A command that brakes from
+    ``in_effect`` (the one it was shaped from) does not rise above ``sent`` either."""
+    v0, d0 = float(sent[0]), float(sent[1])
+    v, d = float(command[0]), float(command[1])
+    dv, dd = vehicle.max_accel * period, vehicle.max_steer_rate * period
+    if in_effect is not None and abs(v) <= abs(float(in_effect[0])) and v * v0 >= 0.0:
+        dv = 0.0  # braking: from what was sent, never up again
+    if v > v0 >= 0.0 or (v > v0 and v > 0.0):
+        v = min(v, max(v0, 0.0) + dv)
+    elif v < v0 <= 0.0 or (v < v0 and v < 0.0):
+        v = max(v, min(v0, 0.0) - dv)
+    return np.array([v, min(max(d, d0 - dd), d0 + dd)])
+
+
 class ControllerNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NAME)
@@ -395,8 +412,8 @@ class ControllerNode(LifecycleNode):
             return
         if dirty:
             self.config_pub.publish(String(data=cv.config_json(self.values, now)))
-        self._publish_command(cycle.command, now, from_cycle=True,
-                              limits=(cycle.acceleration, cycle.steering_rate), shaped_estop=cycle.status == "e_stop")
+        self._publish_command(cycle.command, now, from_cycle=True, limits=(cycle.acceleration, cycle.steering_rate),
+                              shaped_estop=cycle.status == "e_stop", in_effect=cycle.command_in_effect)
         if self.values["diagnostics"]:
             nav = self.navigator
             totals = {"cycles": nav.cycles, "deadline_misses": nav.misses,
@@ -450,7 +467,8 @@ class ControllerNode(LifecycleNode):
             self.get_logger().warning(text)
 
     def _publish_command(self, command: np.ndarray, now: int, from_cycle: bool = False,
-                         limits: tuple[float, float] | None = None, shaped_estop: bool = False) -> None:
+                         limits: tuple[float, float] | None = None, shaped_estop: bool = False,
+                         in_effect: np.ndarray | None = None) -> None:
         """Publish on cmd_vel and drive. Cycle commands come shaped by the navigator's command stage
         (rate limits); a zero sent from anywhere else (deactivate, watchdog, shutdown) carries
         max_decel in drive.acceleration, so the drive knows how hard it may brake."""
@@ -461,11 +479,17 @@ class ControllerNode(LifecycleNode):
             # also covers a cycle that started before the stop arrived: brake at emergency_decel
             command, accel, steer_rate = self._estop_command()
         with self._cmd_lock:
+            outside = self._sent_outside_cycle if from_cycle else None
+            if outside is not None:
+                # sent while this cycle computed (the watchdog's zero beside a stalled cycle): the
+                # cycle shaped its command from the one before, so limit it again from the one sent
+                command = limited_from(outside, command, vehicle, 1.0 / self.rate if self.rate > 0 else 0.1, in_effect)
             self.cmd_pub.publish(cv.twist_msg(command, vehicle.wheelbase))
             self.drive_pub.publish(cv.drive_msg(command, now, acceleration=accel, steering_rate=steer_rate))
-            # a command sent outside the cycle (watchdog, deactivate, e-stop): the next cycle's rate
-            # limits start from it, not from what the cycle published last
-            self._sent_outside_cycle = None if from_cycle else np.asarray(command, float).copy()
+            # a command sent outside the cycle (watchdog, deactivate, e-stop), or a cycle's limited
+            # from one: the next cycle's rate limits start from it, not from the cycle's own
+            self._sent_outside_cycle = (None if outside is None else np.asarray(command, float).copy()) \
+                if from_cycle else np.asarray(command, float).copy()
             self._last_sent = np.asarray(command, float).copy()
             if from_cycle:
                 self._last_cycle_steady = self.steady.now().nanoseconds
