@@ -138,15 +138,16 @@ def _short(value: object) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _progress(total: int, desc: str):
+def progress_bar(total: int, desc: str, initial: int = 0):
+    """A tqdm bar on stderr (sparse when not a terminal), or plain lines without tqdm."""
     try:
         from tqdm import tqdm
 
-        return tqdm(total=total, desc=desc, unit="trial", file=sys.stderr, dynamic_ncols=True,
+        return tqdm(total=total, initial=initial, desc=desc, unit="trial", file=sys.stderr, dynamic_ncols=True,
                     mininterval=0.5 if sys.stderr.isatty() else 30.0)
     except ImportError:  # tqdm is optional: a line per trial instead
         class _Lines:
-            n = 0
+            n = initial
 
             def update(self, k: int = 1) -> None:
                 self.n += k
@@ -205,7 +206,7 @@ def run_trials(
     if skipped and resume:
         print(f"resume: {skipped} trials already in {path}, {len(todo)} to run", file=sys.stderr)
 
-    bar = _progress(len(todo), desc)
+    bar = progress_bar(len(todo), desc)
     succeeded = 0
 
     def record(result: dict) -> None:

@@ -30,7 +30,7 @@ from typing import Callable, Sequence
 from ..controllers import METHODS
 from ..stats import mcnemar, paired_counts, success_cell, wilson
 from . import backends, mpc, tune_space
-from .runner import RESULTS_FILE, load_results, settings_differ, world_entries
+from .runner import RESULTS_FILE, load_results, progress_bar, settings_differ, world_entries
 
 STORAGE_FILE = "study.db"
 STARTUP_TRIALS = 4  # random trials (the default first) before TPE models the history; fixed, so --trials N+k extends N
@@ -181,29 +181,6 @@ def evaluate(specs: list[dict], jobs: int = 1) -> list[dict]:
         with ProcessPoolExecutor(max_workers=jobs, mp_context=context, initializer=_init_worker) as pool:
             results = list(pool.map(mpc.run_trial, specs))
     return sorted(results, key=lambda r: (r["world"], r["seed"]))
-
-
-def _progress(total: int, initial: int, desc: str):
-    try:
-        from tqdm import tqdm
-
-        return tqdm(total=total, initial=initial, desc=desc, unit="trial", file=sys.stderr, dynamic_ncols=True,
-                    mininterval=0.5 if sys.stderr.isatty() else 30.0)
-    except ImportError:  # tqdm is optional: a line per trial instead
-        class _Lines:
-            n = initial
-
-            def update(self, k: int = 1) -> None:
-                self.n += k
-                print(f"{desc}: {self.n}/{total}", file=sys.stderr, flush=True)
-
-            def set_postfix_str(self, s: str, refresh: bool = True) -> None:
-                pass
-
-            def close(self) -> None:
-                pass
-
-        return _Lines()
 
 
 def open_study(config: TuneConfig, method: str, storage: str):
@@ -395,7 +372,7 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
     for m in config.methods:  # the bar starts at what the storage already holds
         studies[m] = open_study(config, m, storage)
         initial += min(config.trials, len(completed(studies[m])))
-    bar = _progress(total, initial, "tune")
+    bar = progress_bar(total, "tune", initial)
 
     def tick(info: dict) -> None:
         bar.update(1)
