@@ -249,8 +249,9 @@ def test_a_slow_cycle_is_counted_as_a_deadline_miss(monkeypatch):
     monkeypatch.setattr(nav.controller, "step", lambda *a, **k: (time.sleep(0.12), real(*a, **k))[1])
     nav.on_odom(100 * MS, np.zeros(3))
     nav.on_scan(100 * MS, scan())
+    before = nav.misses  # the set-up cycles may overrun on a loaded machine too: count this one
     c = nav.cycle(110 * MS)
-    assert c.deadline_miss and nav.misses == 1 and c.compute_s > 0.1
+    assert c.deadline_miss and nav.misses == before + 1 and c.compute_s > 0.1
     assert_safe(c.command)
 
 
