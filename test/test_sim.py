@@ -30,7 +30,7 @@ class Constant(Controller):
         self.nominal = np.tile(self.command, (self.config.horizon, 1))
         return {}
 
-    def evaluate(self, states, controls, costmap, goal):
+    def evaluate(self, states, controls, costmap, goal, breakdown=False):
         batch = states.shape[0]
         none = np.zeros(batch, dtype=bool)
         return CostResult(np.zeros(batch), none, none, np.full(batch, states.shape[1] - 1), np.zeros(batch))

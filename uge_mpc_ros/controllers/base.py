@@ -6,6 +6,7 @@ is an MPC step: one iteration, then the nominal sequence shifts by one control.
 
 from __future__ import annotations
 
+import inspect
 import math
 import time
 from abc import ABC, abstractmethod
@@ -235,15 +236,25 @@ class Controller(ABC):
         self.rollouts += controls.shape[0]
         return self.model.rollout(state, controls)
 
-    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray) -> CostResult:
-        # A single trajectory (the plan) keeps its per-term breakdown; sample batches do not.
+    def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray, *,
+                 breakdown: bool = False) -> CostResult:
+        """J of a batch (B, T+1, 3) / (B, T, 2). ``breakdown``: keep the per-term parts; only
+        ``_plan`` asks for them (once per cycle), never a sample batch, whatever its size. A
+        subclass that overrides this takes ``breakdown`` too (checked at class creation)."""
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
-                               self.command_in_effect, breakdown=states.shape[0] == 1)
+                               self.command_in_effect, breakdown=breakdown)
+
+    def __init_subclass__(cls, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        override = cls.__dict__.get("evaluate")
+        if override is not None and not _takes_keyword(override, "breakdown"):
+            raise TypeError(f"{cls.__name__}.evaluate must accept breakdown= (the plan asks for its per-term "
+                            "breakdown with it)")
 
     def _plan(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray, info: dict) -> Plan:
         controls = self.nominal
         states = self.rollout(state, controls[None])
-        result = self.evaluate(states, controls[None], costmap, goal)
+        result = self.evaluate(states, controls[None], costmap, goal, breakdown=True)
         terms = result.breakdown(0) if getattr(result, "parts", None) is not None else {}
         return Plan(
             command=controls[0].copy(),
@@ -277,6 +288,12 @@ class Controller(ABC):
         self.noise_std = noise * boost[0] if boost[0] != 1.0 else noise.copy()
         self.cost_config = replace(cost, goal_distance="geodesic") if geodesic else cost
         self._progress_boost = boost
+
+
+def _takes_keyword(function, name: str) -> bool:
+    parameters = inspect.signature(function).parameters.values()
+    return any(p.name == name and p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD) or p.kind is p.VAR_KEYWORD
+               for p in parameters)
 
 
 def _shifted(sequence: np.ndarray) -> np.ndarray:
