@@ -16,12 +16,17 @@ description or a range is written once, next to the field it describes. Three ki
 A subclass that redefines a field only to change its default inherits the base field's
 metadata (:func:`meta_of` walks the MRO), so e.g. every method's ``include_nominal`` shares one
 description.
+
+For a plain config tree (no per-method group, no split field), :func:`flat_settings` lists the
+parameters by flat name, :func:`check_setting` checks a value against its type, range and choices,
+and :func:`with_settings` returns a copy with some set: the benchmark's ``--set progress.*`` and
+the simulator node's parameters use them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
-from typing import Callable, Union
+from dataclasses import MISSING, dataclass, fields, replace
+from typing import Callable, Mapping, Union, get_type_hints
 
 KEY = "uge_mpc_ros.param"  # the key of the field metadata mapping
 
@@ -108,3 +113,93 @@ def meta_of(cls: type, name: str) -> Meta | None:
 def missing(cls: type) -> list[str]:
     """Fields of ``cls`` without metadata (for the coverage test)."""
     return [f.name for f in fields(cls) if meta_of(cls, f.name) is None]
+
+
+# -- flat settings of a config tree (the benchmark's --set, the simulator node) ------------------
+@dataclass(frozen=True)
+class Setting:
+    """One parameter of a config tree, by its flat name (``prefix`` + group prefixes + field)."""
+
+    name: str
+    path: tuple[str, ...]  # the field names from the root config down to it
+    meta: Param
+    default: object  # its type is the parameter's (bool, int, float or str)
+
+
+def flat_settings(cls: type, prefix: str = "") -> dict[str, Setting]:
+    """The :func:`param` fields of ``cls`` and of its nested :func:`group` configs, by name.
+
+    For plain trees only: a per-method group or a split vector field is the controller node's
+    table (``ros/params.py``) and is refused here."""
+    out: dict[str, Setting] = {}
+    for f in fields(cls):
+        meta = meta_of(cls, f.name)
+        if isinstance(meta, Group):
+            if meta.per_method:
+                raise ValueError(f"{cls.__name__}.{f.name}: a per-method group is not a flat setting")
+            nested = get_type_hints(cls)[f.name]
+            for name, s in flat_settings(nested, prefix + meta.prefix).items():
+                out[name] = Setting(name, (f.name, *s.path), s.meta, s.default)
+        elif isinstance(meta, Param):
+            if meta.parts:
+                raise ValueError(f"{cls.__name__}.{f.name}: a split vector field is not a flat setting")
+            name = meta.name if meta.name is not None else prefix + f.name
+            default = f.default_factory() if f.default is MISSING else f.default
+            out[name] = Setting(name, (f.name,), meta, default)
+    return out
+
+
+def _number(value: float) -> str:
+    return f"{value:g}"
+
+
+def check_setting(setting: Setting, value: object) -> object:
+    """``value`` as the setting's type, within its range and choices; else a one-line ValueError
+    naming the setting. An int is taken for a float setting; a bool never for a number."""
+    kind, name, meta = type(setting.default), setting.name, setting.meta
+    if kind is bool:
+        ok = isinstance(value, bool)
+        expected = "true or false"
+    elif kind is int:
+        ok = isinstance(value, int) and not isinstance(value, bool)
+        expected = "an integer"
+    elif kind is float:
+        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+        value = float(value) if ok else value
+        expected = "a number"
+    else:
+        ok = isinstance(value, kind)
+        expected = f"a {kind.__name__}"
+    if not ok:
+        raise ValueError(f"{name}={value!r}: expected {expected}")
+    if meta.range is not None and not (meta.range[0] <= value <= meta.range[1]):  # also refuses NaN
+        unit = f" {meta.unit}" if meta.unit else ""
+        raise ValueError(f"{name}={value!r}{unit} must be in [{_number(meta.range[0])}, {_number(meta.range[1])}]")
+    choices = meta.choice_list()
+    if choices and value not in choices:
+        listed = ", ".join(map(repr, choices[:-1])) + (" or " if len(choices) > 1 else "") + repr(choices[-1])
+        raise ValueError(f"{name}={value!r}: use {listed}")
+    return value
+
+
+def with_settings(config: object, values: Mapping[str, object], prefix: str = "") -> object:
+    """A copy of dataclass ``config`` with flat-named ``values`` set (each checked by
+    :func:`check_setting`, then the configs' own validation on construction). An unknown name is
+    refused with the valid ones."""
+    table = flat_settings(type(config), prefix)
+    unknown = sorted(set(values) - set(table))
+    if unknown:
+        raise ValueError(f"unknown setting(s) {', '.join(unknown)}; choose from {', '.join(sorted(table))}")
+    changes: dict[tuple[str, ...], object] = {table[n].path: check_setting(table[n], v) for n, v in values.items()}
+    return _replaced(config, changes)
+
+
+def _replaced(config: object, changes: Mapping[tuple[str, ...], object]) -> object:
+    own = {path[0]: value for path, value in changes.items() if len(path) == 1}
+    nested: dict[str, dict[tuple[str, ...], object]] = {}
+    for path, value in changes.items():
+        if len(path) > 1:
+            nested.setdefault(path[0], {})[path[1:]] = value
+    for name, sub in nested.items():
+        own[name] = _replaced(getattr(config, name), sub)
+    return replace(config, **own) if own else config

@@ -11,7 +11,7 @@ the loop count (path_metrics.py).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -21,7 +21,8 @@ from ..controllers import METHODS
 from ..command_stage import command_figures
 from ..cost import CostConfig
 from ..dynamics import VehicleConfig
-from ..navigator import Navigator
+from ..navigator import Navigator, NavigatorConfig
+from ..param_meta import meta_of, with_settings
 from ..path_metrics import loop_count, path_length, shortest_reference, spl
 from ..plant import PlantConfig
 from ..progress import ProgressConfig
@@ -36,26 +37,21 @@ DEFAULT_WORLDS = tuple(f"mpc_{k}" for k in range(1, 6))
 ACTUATORS = ("truck", "ideal")
 
 
-_PROGRESS = "progress."  # --set progress.<field>=V goes to the navigator's progress checker
+# --set progress.<field>=V goes to the navigator's progress checker: the prefix is the progress
+# group's (NavigatorConfig), the names, types and ranges are the ProgressConfig fields' metadata,
+# so a new progress field is settable here without a change.
+_PROGRESS = meta_of(NavigatorConfig, "progress").prefix
 
 
 def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
     """--set KEY=VALUE: (the controller settings, the navigator's ProgressConfig from progress.*)."""
     overrides = overrides or {}
     controller = {k: v for k, v in overrides.items() if not k.startswith(_PROGRESS)}
-    progress = {k[len(_PROGRESS):]: v for k, v in overrides.items() if k.startswith(_PROGRESS)}
-    known = {f.name for f in fields(ProgressConfig)}
-    unknown = sorted(set(progress) - known)
-    if unknown:
-        raise ValueError(f"--set: unknown progress setting(s) {', '.join(_PROGRESS + u for u in unknown)}; "
-                         f"choose from {', '.join(_PROGRESS + k for k in sorted(known))}")
-    flags = {f.name for f in fields(ProgressConfig) if isinstance(f.default, bool)}
-    for k, v in progress.items():
-        if k in flags and not isinstance(v, bool):
-            raise ValueError(f"--set {_PROGRESS}{k}={v!r}: expected true or false")
-        if k not in flags and (isinstance(v, bool) or not isinstance(v, (int, float))):
-            raise ValueError(f"--set {_PROGRESS}{k}={v!r}: expected a number")
-    return controller, ProgressConfig(**{k: v if k in flags else float(v) for k, v in progress.items()})
+    progress = {k: v for k, v in overrides.items() if k.startswith(_PROGRESS)}
+    try:
+        return controller, with_settings(ProgressConfig(), progress, _PROGRESS)
+    except ValueError as exc:
+        raise ValueError(f"--set: {exc}") from None
 
 
 def actuator_setup(actuator: str) -> tuple[VehicleConfig, PlantConfig]:
