@@ -282,7 +282,7 @@ def test_docs_table_is_current():
 def test_docs_table_rows():
     table = markdown_table()
     rows = [line for line in table.splitlines() if line.startswith("| `")]
-    assert len(rows) == len(param_specs())
+    assert len(rows) == len(param_specs()) + len(params.simulator_specs())  # the controller's, the simulator's
     assert "| `vehicle.v_max` | float | 4.0 | [0.01, 20.0] | m/s | rebuild | highest commanded speed (m/s) |" in rows
     assert "| `local_map.resolution` | float | 0.1 | [0.01, 1.0] | m | live | cell size (m) |" in rows
     assert any(r.startswith("| `threads` | int | the cores available | [1, 1024] |") and "read-only" in r for r in rows)

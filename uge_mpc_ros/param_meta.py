@@ -150,7 +150,7 @@ def flat_settings(cls: type, prefix: str = "") -> dict[str, Setting]:
 
 
 def _number(value: float) -> str:
-    return f"{value:g}"
+    return str(int(value)) if float(value).is_integer() and abs(value) < 1e15 else f"{value:g}"
 
 
 def check_setting(setting: Setting, value: object) -> object:

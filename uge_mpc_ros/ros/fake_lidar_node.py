@@ -10,6 +10,8 @@ goal) are checked on every sub-step. The LiDAR sits at a configurable mount (``l
 on ``/tf`` beside each odometry, and the scans are simulated from that mount; ``publish_clock``
 adds ``/clock``. ``~/status`` (std_msgs/String, JSON, transient local)
 reports ``driving`` / ``arrived`` / ``collided`` with times; the log says the same.
+The parameters (all read-only) are declared from the fields of ``sim/fake_lidar_config.py`` and
+checked there at startup; a bad value makes the node exit 2 with the reason.
 """
 
 from __future__ import annotations
@@ -29,82 +31,33 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
-from ..dynamics import BicycleModel, VehicleConfig
 from ..frames import quaternion_of
-from ..lidar import LidarConfig, simulate_scan
-from ..plant import ActuatorPlant, PlantConfig
-from ..world import World, WorldError, resolve_world_path
+from ..lidar import simulate_scan
+from ..param_meta import flat_settings
+from ..plant import ActuatorPlant
+from ..sim.fake_lidar_config import FakeLidarParams, setup
+from ..world import WorldError
 from . import conversions as cv
 from .runtime import StartupError, run_node
 from .tf_listener import TF_QOS, TF_STATIC_PUB_QOS, transform_msg
 
 NAME = "fake_lidar_node"
-_PARAMS = {  # name: (default, description)
-    "world": ("mpc_1", "world file, or the name of a shipped world (config/worlds)"),
-    "goal_index": (0, "which of the world's goals arrival is reported for"),
-    "command_source": ("drive", "'drive' (AckermannDriveStamped on drive) or 'cmd_vel' (Twist)"),
-    "rate": (10.0, "odometry and scan rate (Hz)"),
-    "model_dt": (0.05, "longest integration sub-step (s)"),
-    "command_timeout": (0.5, "a command older than this (s) is replaced by standstill"),
-    "stop_on_collision": (True, "freeze the vehicle at the first collision"),
-    "seed": (0, "seed of the LiDAR noise and dropouts"),
-    "lidar.num_beams": (360, "beams per scan"),
-    "lidar.range_max": (10.0, "maximum range (m)"),
-    "lidar.range_min": (0.15, "minimum range (m)"),
-    "lidar.noise_std": (0.0, "Gaussian range noise (m)"),
-    "lidar.dropout_prob": (0.0, "probability that a beam returns nothing"),
-    "lidar.mount_x": (0.25, "LiDAR ahead of the rear axle (m)"),
-    "lidar.mount_y": (0.0, "LiDAR left of the rear axle (m)"),
-    "lidar.mount_z": (0.2, "LiDAR above the rear axle (m); only published in TF"),
-    "lidar.mount_yaw": (0.0, "LiDAR heading in the vehicle frame (rad); the Slamtec mount is pi"),
-    "lidar.upside_down": (False, "LiDAR mounted upside down (roll pi): its beams run clockwise"),
-    "vehicle.wheelbase": (VehicleConfig.wheelbase, "plant wheelbase (m)"),
-    "vehicle.length": (VehicleConfig.length, "plant footprint length (m)"),
-    "vehicle.width": (VehicleConfig.width, "plant footprint width (m)"),
-    "vehicle.footprint_offset": (VehicleConfig.footprint_offset, "footprint centre ahead of the rear axle (m)"),
-    "vehicle.v_max": (VehicleConfig.v_max, "plant speed limit (m/s); commands are clipped"),
-    "vehicle.max_steer": (VehicleConfig.max_steer, "plant steering limit (rad)"),
-    "vehicle.max_accel": (VehicleConfig.max_accel, "plant ESC: largest speed increase (m/s^2)"),
-    "vehicle.max_decel": (VehicleConfig.max_decel, "plant ESC: largest speed decrease (m/s^2)"),
-    "vehicle.max_steer_rate": (VehicleConfig.max_steer_rate, "plant servo: largest steering rate (rad/s)"),
-    "plant.speed_tau": (PlantConfig.speed_tau, "first-order lag of the speed (s); 0 = none"),
-    "plant.steer_tau": (PlantConfig.steer_tau, "first-order lag of the steering (s); 0 = none"),
-    "plant.rate_limits": (PlantConfig.rate_limits, "the plant obeys the vehicle's rate limits"),
-    "plant.limit_scale": (PlantConfig.limit_scale, "plant limits = scale x vehicle.* (mismatch when != 1)"),
-    "odom_frame": ("odom", "frame of /odom"),
-    "base_frame": ("base_link", "child frame of /odom"),
-    "laser_frame": ("laser", "frame of /scan"),
-    "publish_tf": (True, "publish odom -> base on /tf with each odometry, base -> laser on /tf_static"),
-    "publish_clock": (False, "publish the simulator's time on /clock (for use_sim_time)"),
-    "clock_rate": (100.0, "/clock messages per second"),
-}
+# name -> Setting: one read-only parameter per field of the simulator's config (its metadata).
+_PARAMS = flat_settings(FakeLidarParams)
 
 
 class FakeLidarNode(Node):
     def __init__(self) -> None:
         super().__init__(NAME)
-        for name, (default, desc) in _PARAMS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=desc, read_only=True))
+        for name, s in _PARAMS.items():
+            self.declare_parameter(name, s.default, ParameterDescriptor(description=s.meta.text(), read_only=True))
         p = {name: self.get_parameter(name).value for name in _PARAMS}
         try:
-            self.world = World.load(resolve_world_path(p["world"]))
-            self.vehicle = VehicleConfig(**{k.split(".")[1]: p[k] for k in p if k.startswith("vehicle.")})
-            self.lidar = LidarConfig(**{k.split(".")[1]: p[k] for k in p
-                                        if k.startswith("lidar.") and k != "lidar.mount_z"})
-            self.model = BicycleModel(self.vehicle, p["model_dt"])
-            self.plant_config = PlantConfig(**{k.split(".")[1]: p[k] for k in p if k.startswith("plant.")})
-            if p["command_source"] not in ("drive", "cmd_vel"):
-                raise ValueError(f"command_source={p['command_source']!r}: use 'drive' or 'cmd_vel'")
-            if not 0 <= p["goal_index"] < len(self.world.goals):
-                raise ValueError(f"goal_index={p['goal_index']} but the world has {len(self.world.goals)} goal(s)")
-            if not (0.1 <= p["rate"] <= 100.0):
-                raise ValueError(f"rate={p['rate']} Hz must be in [0.1, 100]")
-            if not (1.0 <= p["clock_rate"] <= 1000.0):
-                raise ValueError(f"clock_rate={p['clock_rate']} Hz must be in [1, 1000]")
-            if not math.isfinite(p["lidar.mount_z"]):
-                raise ValueError(f"lidar.mount_z={p['lidar.mount_z']} must be finite")
+            sim = setup(p)  # checked against the metadata, then by the core configs
         except (WorldError, ValueError, OSError) as exc:
             raise StartupError(str(exc)) from exc
+        self.world, self.vehicle, self.lidar = sim.world, sim.vehicle, sim.lidar
+        self.model, self.plant_config = sim.model, sim.plant
         self.p = p
         self.goal = self.world.goals[p["goal_index"]]
         self.rng = np.random.default_rng(p["seed"])

@@ -360,11 +360,40 @@ def _doc_value(value: Any) -> str:
     return str(value)
 
 
+_SIM_DOC_HEAD = """
+# Parameters of `fake_lidar_node`
+
+The simulator (`ros/fake_lidar_node.py`), generated from the same kind of metadata on the fields of
+`FakeLidarParams` and its groups (`uge_mpc_ros/sim/fake_lidar_config.py`). Every parameter is
+read-only (taken at startup). Ranges and choices are checked by the node at startup, not by the ROS
+descriptors (so that it refuses with its own reason and exits 2); the `lidar.*`, `vehicle.*` and
+`plant.*` values are validated by `LidarConfig`, `VehicleConfig` and `PlantConfig`, whose limits
+are not repeated here.
+"""
+
+
+def simulator_specs() -> tuple[ParamSpec, ...]:
+    """fake_lidar_node's parameters (all read-only), for the docs table."""
+    from dataclasses import replace
+
+    from ..sim.fake_lidar_config import FakeLidarParams
+
+    return tuple(replace(s, read_only=True) for s in _specs_of(FakeLidarParams, "", False, _where(FakeLidarParams)))
+
+
 def markdown_table() -> str:
-    """docs/parameters.md: one table per config, in declaration order."""
+    """docs/parameters.md: one table per config, in declaration order; the controller node's, then the
+    simulator's."""
     out = [_DOC_HEAD]
+    _doc_tables(out, param_specs())
+    out.append(_SIM_DOC_HEAD)
+    _doc_tables(out, simulator_specs())
+    return "\n".join(out) + "\n"
+
+
+def _doc_tables(out: list[str], specs: tuple[ParamSpec, ...]) -> None:
     section = None
-    for s in param_specs():
+    for s in specs:
         if s.section != section:
             section = s.section
             out.append(f"\n## {section}\n\n| parameter | type | default | range / choices | unit | changes | description |"
@@ -379,4 +408,3 @@ def markdown_table() -> str:
         default = s.doc_default if s.doc_default is not None else _doc_value(s.default)
         cells = (f"`{s.name}`", type(s.default).__name__, default, allowed, s.unit, changes, s.description)
         out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
-    return "\n".join(out) + "\n"
