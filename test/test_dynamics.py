@@ -57,6 +57,15 @@ def test_invalid_vehicle_and_dt_are_refused() -> None:
         BicycleModel(VehicleConfig(), float("nan"))
 
 
+@pytest.mark.parametrize("name", ["wheelbase", "length", "width", "footprint_offset"])
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), float("-inf")])
+def test_non_finite_geometry_is_refused_by_name(name: str, value: float) -> None:
+    # A NaN footprint collides with nothing and an infinite wheelbase never turns: both would
+    # plan silently wrong, so the config refuses them and names the field.
+    with pytest.raises(ValueError, match=f"VehicleConfig.{name}="):
+        VehicleConfig(**{name: value})
+
+
 def test_jacobian_equals_finite_differences() -> None:
     rng = np.random.default_rng(2)
     model = BicycleModel(VehicleConfig(), 0.05)

@@ -33,6 +33,12 @@ DELIBERATE: dict[tuple[str, str], str] = {
     ("command_timeout", "minus_inf"): _TIMEOUT.format(-math.inf),
     ("command_timeout", "nan"): _TIMEOUT.format(math.nan),
     ("seed", "minus_one"): "StartupError: seed=-1 must be in [0, 2147483647]",
+    # An infinite wheelbase or footprint and a non-finite footprint offset planned and simulated
+    # silently wrong (VehicleConfig now requires finite geometry).
+    **{(f"vehicle.{name}", "inf"): f"StartupError: VehicleConfig.{name}=inf is invalid"
+       for name in ("wheelbase", "length", "width", "footprint_offset")},
+    **{("vehicle.footprint_offset", label): f"StartupError: VehicleConfig.footprint_offset={value} is invalid"
+       for label, value in (("nan", "nan"), ("minus_inf", "-inf"))},
 }
 
 

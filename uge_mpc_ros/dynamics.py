@@ -54,9 +54,11 @@ class VehicleConfig:
 
     def __post_init__(self) -> None:
         checks = {
-            "wheelbase": self.wheelbase > 0,
-            "length": self.length > 0,
-            "width": self.width > 0,
+            # finite first: NaN compares false, inf passes "> 0" (a NaN footprint collides nowhere)
+            "wheelbase": math.isfinite(self.wheelbase) and self.wheelbase > 0,
+            "length": math.isfinite(self.length) and self.length > 0,
+            "width": math.isfinite(self.width) and self.width > 0,
+            "footprint_offset": math.isfinite(self.footprint_offset),
             "max_steer": 0 < self.max_steer < math.pi / 2,
             "v_max": self.v_max > 0 and math.isfinite(self.v_max),
             "v_min": self.v_min <= self.v_max and math.isfinite(self.v_min),
