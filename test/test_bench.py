@@ -149,6 +149,17 @@ def test_bad_arguments_fail_cleanly(tmp_path, capsys):
         method_settings("uge", 8)
 
 
+def test_a_method_setting_typo_is_refused_even_when_that_method_is_not_run(tmp_path, capsys):
+    # before: "--set uge.num_particel=3" with --methods mppi ran every trial and ignored the typo
+    with pytest.raises(ValueError, match="uge has no setting 'num_particel'"):
+        method_settings("mppi", 512, overrides={"uge.num_particel": 3})
+    assert "num_particles" not in method_settings("mppi", 512, overrides={"uge.num_particles": 3})
+    code = cli.main(["bench", "to", "--methods", "mppi", "--set", "uge.num_particel=3", "--trials", "1",
+                     "--goals", "0", "--worlds", "to_open", "--no-figures", "--out", str(tmp_path / "t")])
+    assert code == 2 and "num_particel" in capsys.readouterr().err
+    assert not (tmp_path / "t" / "results.json").exists()
+
+
 def test_the_action_regulariser_flag_reaches_every_trial_and_the_resume_check(tmp_path):
     import json
 

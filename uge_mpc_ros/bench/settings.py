@@ -33,6 +33,9 @@ def method_settings(method: str, budget: int, seed: int = 0, overrides: dict | N
         if dot:
             if target not in REGISTRY:
                 raise ValueError(f"--set {key}: {target!r} is not a method; choose from {', '.join(REGISTRY)}")
+            if name not in registered(target).config.__dataclass_fields__:
+                # checked even when that method is not run: a typo must not pass silently
+                raise ValueError(f"--set {key}: {target} has no setting {name!r}")
             if target != method:
                 continue
             key = name
