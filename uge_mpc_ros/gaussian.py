@@ -140,16 +140,22 @@ def log_bhattacharyya(
 
 
 def pairwise_log_bhattacharyya(c_means: np.ndarray, c_covs: np.ndarray, means: np.ndarray,
-                               covs: np.ndarray) -> np.ndarray:
+                               covs: np.ndarray, c_logdet: np.ndarray | None = None,
+                               logdet: np.ndarray | None = None, skip: int = -1) -> np.ndarray:
     """log BC of every candidate (G, M, T+1, .) against every particle (N, T+1, .): (G, M, N).
 
-    The compiled kernel when numba is there, else the broadcast numpy formula.
+    The compiled kernel when numba is there, else the broadcast numpy formula. ``c_logdet`` /
+    ``logdet``: the log dets of the covariances when the caller has them (``log_det``'s values);
+    ``skip`` >= 0: the kernel may leave the pairs n == g + skip out (NaN) for a caller that
+    masks them (the numpy path computes them anyway).
     """
-    c_logdet, logdet = log_det(c_covs), log_det(covs)
+    c_logdet = log_det(c_covs) if c_logdet is None else c_logdet
+    logdet = log_det(covs) if logdet is None else logdet
     if kernels.HAVE_NUMBA:
         out = np.empty(c_means.shape[:2] + (means.shape[0],))
         return kernels.pairwise_log_bc(np.ascontiguousarray(c_means), np.ascontiguousarray(c_covs),
-                                       c_logdet, means, covs, logdet, out)
+                                       np.ascontiguousarray(c_logdet), np.ascontiguousarray(means),
+                                       np.ascontiguousarray(covs), np.ascontiguousarray(logdet), out, skip)
     return log_bhattacharyya(c_means[:, :, None], c_covs[:, :, None], means[None, None], covs[None, None],
                              logdet_a=c_logdet[:, :, None], logdet_b=logdet[None, None])
 

@@ -230,13 +230,17 @@ def covariance_recursion(states, controls, dt, qx, qy, qth, out):
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
 @njit(cache=True, nogil=True, fastmath=False)
-def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out):
-    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item."""
+def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
+    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item.
+    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
     cands, steps = c_means.shape[1], c_means.shape[2]
     parts = means.shape[0]
     g = i // (cands * parts)
     m = (i // parts) % cands
     n = i % parts
+    if skip >= 0 and n == g + skip:
+        out[g, m, n] = np.nan
+        return
     two_pi = 2.0 * math.pi
     pi = math.pi
     total = 0.0
@@ -271,29 +275,31 @@ def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out):
 
 
 @njit(cache=True, nogil=True, fastmath=False)
-def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, out):
+def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in range(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out)
+        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
     return out
 
 
 @njit(cache=True, nogil=True, fastmath=False, parallel=True)
-def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, out):
+def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in prange(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out)
+        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
     return out
 
 
-def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out):
+def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1):
     """log BC between every candidate (G, M) and every particle (N,), summed over steps.
 
     c_means (G, M, T1, 3), c_covs (G, M, T1, 6), c_logdet (G, M, T1); means (N, T1, 3),
     covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya.
+    ``skip`` >= 0 leaves out (NaN) the pairs n == g + skip: UGE's candidates of particle g + 1
+    against that particle itself, which its selection masks (1/N of the work).
     """
     # One pair is a whole horizon of 3x3 algebra: worth a thread from a few pairs on.
     pairs = c_means.shape[0] * c_means.shape[1] * means.shape[0]
     kernel = _pairs_parallel if _parallel(pairs * 16) else _pairs_serial
-    return kernel(c_means, c_covs, c_logdet, means, covs, logdet, out)
+    return kernel(c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
 
 
 @njit(cache=True, nogil=True, fastmath=False)
@@ -355,6 +361,97 @@ def project_controls(controls, start, hold, rates, step_rates, lower, upper, out
     """First block held, rate limits from ``start``, range limits: see actuator.ActuatorModel.project."""
     kernel = _project_parallel if _parallel(controls.shape[0]) else _project_serial
     return kernel(controls, start, hold, rates, step_rates, lower, upper, out)
+
+
+# -- fused per-sample pipelines ----------------------------------------------------------------
+# The controllers' hot path is projection -> rollout (-> covariance -> determinant) of every
+# sample. One pass per sample instead of one kernel each: one thread launch instead of three,
+# the samples stay in cache, and the covariance reuses the rollout's sin / cos of the heading.
+# Every value is computed by the same expression, in the same order, as in the separate kernels
+# above (no fused multiply-add without fastmath), so the results are bit-identical to them
+# (test_speed_equivalence.py).
+@njit(cache=True, nogil=True, fastmath=False)
+def _rollout_cov_one(b, state, controls, dt, wheelbase, qx, qy, qth, states, covs, dets):
+    """_rollout_one, _covariance_one and gaussian.log_det's determinant of sample b in one loop."""
+    x, y, th = state[0], state[1], state[2]
+    states[b, 0, 0], states[b, 0, 1], states[b, 0, 2] = x, y, th
+    xx, yy, tt, xy, xt, yt = qx, qy, qth, 0.0, 0.0, 0.0
+    covs[b, 0, 0], covs[b, 0, 1], covs[b, 0, 2] = xx, yy, tt
+    covs[b, 0, 3], covs[b, 0, 4], covs[b, 0, 5] = xy, xt, yt
+    dets[b, 0] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
+    for t in range(controls.shape[1]):
+        v = controls[b, t, 0]
+        vdt = v * dt
+        cos_th = math.cos(th)
+        sin_th = math.sin(th)
+        x += vdt * cos_th
+        y += vdt * sin_th
+        th += v * math.tan(controls[b, t, 1]) * (dt / wheelbase)
+        states[b, t + 1, 0], states[b, t + 1, 1], states[b, t + 1, 2] = x, y, th
+        a = -vdt * sin_th
+        c = vdt * cos_th
+        xx, yy, xy, xt, yt = (
+            xx + 2.0 * a * xt + a * a * tt + qx,
+            yy + 2.0 * c * yt + c * c * tt + qy,
+            xy + a * yt + c * xt + a * c * tt,
+            xt + a * tt,
+            yt + c * tt,
+        )
+        tt = tt + qth
+        covs[b, t + 1, 0], covs[b, t + 1, 1], covs[b, t + 1, 2] = xx, yy, tt
+        covs[b, t + 1, 3], covs[b, t + 1, 4], covs[b, t + 1, 5] = xy, xt, yt
+        dets[b, t + 1] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                  covariance, qx, qy, qth, feasible, states, covs, dets):
+    if project:
+        _project_one(b, controls, start, hold, rates, step_rates, lower, upper, feasible)
+    else:
+        for t in range(controls.shape[1]):
+            feasible[b, t, 0] = controls[b, t, 0]
+            feasible[b, t, 1] = controls[b, t, 1]
+    if covariance:
+        _rollout_cov_one(b, state, feasible, dt, wheelbase, qx, qy, qth, states, covs, dets)
+    else:
+        _rollout_one(b, state, feasible, dt, wheelbase, states)
+
+
+@njit(cache=True, nogil=True, fastmath=False)
+def _pipeline_serial(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                     covariance, qx, qy, qth, feasible, states, covs, dets):
+    for b in range(controls.shape[0]):
+        _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                      covariance, qx, qy, qth, feasible, states, covs, dets)
+
+
+@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+def _pipeline_parallel(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                       covariance, qx, qy, qth, feasible, states, covs, dets):
+    for b in prange(controls.shape[0]):
+        _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                      covariance, qx, qy, qth, feasible, states, covs, dets)
+
+
+# A sample of the pipeline is ~4x the work of a rollout: parallel from a quarter of the items.
+PIPELINE_WEIGHT = 4
+
+
+def sample_pipeline(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                    q, feasible, states, covs=None, dets=None):
+    """Per sample b of controls (B, T, 2): feasible[b] = its projection (``project``; else a copy),
+    states[b] (T+1, 3) its rollout from ``state`` and, when ``covs`` is given, covs[b] (T+1, 6)
+    its covariances with Q = diag(q) and dets[b] (T+1,) their determinants. Equal to
+    project_controls, rollout_flat, covariance_recursion and gaussian.log_det's determinant."""
+    covariance = covs is not None
+    if not covariance:  # typed placeholders: the kernel does not touch them
+        covs = np.empty((0, 0, 6))
+        dets = np.empty((0, 0))
+    kernel = _pipeline_parallel if _parallel(controls.shape[0] * PIPELINE_WEIGHT) else _pipeline_serial
+    kernel(controls, bool(project), start, hold, rates, step_rates, lower, upper, state, float(dt),
+           float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets)
+    return feasible, states, covs, dets
 
 
 # -- geodesic cost-to-go (one serial search: not parallel) ---------------------------------------

@@ -27,9 +27,10 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from . import kernels
 from .actuator import ActuatorModel
 from .dynamics import BicycleModel, VehicleConfig
-from .gaussian import trajectory_covariances
+from .gaussian import log_det, trajectory_covariances
 
 
 @runtime_checkable
@@ -78,3 +79,62 @@ class BicycleActuatorModel(BicycleModel):
     def covariances(self, states: np.ndarray, controls: np.ndarray, q: np.ndarray) -> np.ndarray:
         # The compiled recursion on the one non-trivial column of A_t (closed form without numba).
         return trajectory_covariances(states, controls, self.dt, q)
+
+    # -- fused fast path (not part of the protocol) ---------------------------------------------
+    def _own_pipeline(self) -> bool:
+        """The one-pass kernel may replace project / rollout / covariances only while they are
+        this class's own: not replaced on the instance (a test counting rollouts) or overridden."""
+        cls = type(self)
+        return (kernels.HAVE_NUMBA and not {"project", "rollout", "covariances"} & vars(self).keys()
+                and cls.project is BicycleActuatorModel.project and cls.rollout is BicycleModel.rollout
+                and cls.covariances is BicycleActuatorModel.covariances)
+
+    def feasible_rollout(self, state0: np.ndarray, controls: np.ndarray,
+                         start_command: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``(project(controls, start_command), rollout(state0, that))`` for controls (B, T, 2),
+        in one pass per sample when the kernels are there (the same values)."""
+        if not self._own_pipeline():
+            feasible = self.project(controls, start_command)
+            return feasible, self.rollout(state0, feasible)
+        controls, start = self._pipeline_inputs(controls, start_command)
+        feasible = np.empty_like(controls)
+        states = np.empty((controls.shape[0], controls.shape[1] + 1, 3))
+        a = self.actuator
+        kernels.sample_pipeline(controls, True, start, a.hold, a.rates, a.step_rates, a.lower, a.upper,
+                                np.asarray(state0, float), self.dt, self.vehicle.wheelbase, (0.0, 0.0, 0.0),
+                                feasible, states)
+        return feasible, states
+
+    def feasible_distributions(self, state0: np.ndarray, controls: np.ndarray, q: np.ndarray,
+                               start_command: np.ndarray | None = None, project: bool = True,
+                               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """UGE's Gaussian trajectories of controls (B, T, 2): (feasible controls (B, T, 2), means
+        (B, T+1, 3), covariances (B, T+1, 6), their log dets (B, T+1)), the same values as
+        ``project`` (skipped with ``project=False``: the controls are used as given),
+        ``rollout``, ``covariances`` and ``gaussian.log_det``, in one pass per sample."""
+        if not self._own_pipeline():
+            feasible = self.project(controls, start_command) if project else np.asarray(controls, float)
+            states = self.rollout(state0, feasible)
+            covs = self.covariances(states, feasible, q)
+            return feasible, states, covs, log_det(covs)
+        controls, start = self._pipeline_inputs(controls, start_command)
+        batch, horizon = controls.shape[:2]
+        feasible = np.empty_like(controls)
+        states = np.empty((batch, horizon + 1, 3))
+        covs = np.empty((batch, horizon + 1, 6))
+        dets = np.empty((batch, horizon + 1))
+        a = self.actuator
+        kernels.sample_pipeline(controls, project, start, a.hold, a.rates, a.step_rates, a.lower, a.upper,
+                                np.asarray(state0, float), self.dt, self.vehicle.wheelbase,
+                                np.asarray(q, float), feasible, states, covs, dets)
+        return feasible, states, covs, np.log(dets, out=dets)  # np.log as in log_det: the same bits
+
+    def _pipeline_inputs(self, controls: np.ndarray, start_command: np.ndarray | None
+                         ) -> tuple[np.ndarray, np.ndarray]:
+        """What ActuatorModel.project hands its kernel: contiguous float controls, the clipped start."""
+        a = self.actuator
+        start = np.zeros(2) if start_command is None else np.clip(np.asarray(start_command, float), a.lower, a.upper)
+        controls = np.ascontiguousarray(controls, dtype=float)
+        if controls.ndim != 3 or controls.shape[-1] != 2:
+            raise ValueError(f"controls must be (B, T, 2), got shape {controls.shape}")
+        return controls, start

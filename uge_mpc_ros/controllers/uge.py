@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..costmap import Costmap
-from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya
+from ..gaussian import hellinger_sq, log_det, pairwise_log_bhattacharyya
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
 from ..param_meta import param
 
@@ -130,8 +130,10 @@ class UgeMpc(Controller):
         self._kept: np.ndarray | None = None  # (N-1, T, 2): last cycle's separated particles
 
     def select(self, c_means: np.ndarray, c_covs: np.ndarray, means: np.ndarray,
-               covs: np.ndarray) -> np.ndarray:
-        """Index (N-1,) of the candidate each particle i >= 2 keeps."""
+               covs: np.ndarray, c_logdet: np.ndarray | None = None,
+               logdet: np.ndarray | None = None) -> np.ndarray:
+        """Index (N-1,) of the candidate each particle i >= 2 keeps (``c_logdet`` / ``logdet``:
+        the covariances' log dets when the caller has them)."""
         cfg: UgeConfig = self.config
         n, m = means.shape[0], c_means.shape[1]
         mask = ~np.eye(n, dtype=bool)[1:][:, None, :]  # candidate of particle i+1 vs n != i+1
@@ -139,7 +141,8 @@ class UgeMpc(Controller):
             return self._select_rng.integers(0, m, size=n - 1)
         if cfg.selection == "euclidean":
             return np.argmax(euclidean_score(c_means, means, mask), axis=-1)
-        log_bc = pairwise_log_bhattacharyya(c_means, c_covs, means, covs)  # (N-1, M, N)
+        # The masked pairs (a candidate against its own particle) are not computed (skip=1).
+        log_bc = pairwise_log_bhattacharyya(c_means, c_covs, means, covs, c_logdet, logdet, skip=1)  # (N-1, M, N)
         if cfg.selection == "hellinger_sum":
             score = np.where(mask, hellinger_sq(log_bc), 0.0).sum(axis=-1)
             tie_break = np.where(mask, -log_bc, 0.0).sum(axis=-1)
@@ -155,29 +158,45 @@ class UgeMpc(Controller):
         states = self.rollout(state, controls)
         return states, self.model.covariances(states, controls, self._q)
 
+    def _feasible_distributions(self, state: np.ndarray, controls: np.ndarray, project: bool = True
+                                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Counted: (feasible controls, means, covariances, log dets) of controls (B, T, 2), in one
+        pass per sample on the truck's model (the values of ``feasible``, ``distributions`` and
+        ``log_det``; any other MotionModel takes that path)."""
+        fused = getattr(self.model, "feasible_distributions", None)
+        if fused is None:
+            feasible = self.feasible(controls) if project else controls
+            means, covs = self.distributions(state, feasible)
+            return feasible, means, covs, log_det(covs)
+        self.rollouts += controls.shape[0]
+        return fused(state, controls, self._q, self.command_in_effect, project)
+
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
         cfg: UgeConfig = self.config
-        n, m = cfg.num_particles, cfg.candidates
-        particles = np.empty((n, cfg.horizon, 2))
+        n, m, horizon = cfg.num_particles, cfg.candidates, cfg.horizon
+        particles = np.empty((n, horizon, 2))
         particles[0] = self.nominal
-        if cfg.persistent and self._kept is not None and self._kept.shape == (n - 1, cfg.horizon, 2):
+        if cfg.persistent and self._kept is not None and self._kept.shape == (n - 1, horizon, 2):
             particles[1:] = self.feasible(self._kept)
         else:
             particles[1:] = self.feasible(self.nominal + self.noise((n - 1,)))
-        means, covs = self.distributions(state, particles)
+        _, means, covs, logdet = self._feasible_distributions(state, particles, project=False)
         if not cfg.separation:
             return particles, means, covs
+        rows = np.arange(n - 1)
         for _ in range(cfg.iterations):
-            cands = self.feasible(particles[1:, None] + self.noise((n - 1, m)))
-            c_means, c_covs = self.distributions(state, cands.reshape(-1, cfg.horizon, 2))
+            raw = particles[1:, None] + self.noise((n - 1, m))
+            cands, c_means, c_covs, c_logdet = self._feasible_distributions(state, raw.reshape(-1, horizon, 2))
+            cands = cands.reshape(n - 1, m, horizon, 2)
             c_means = c_means.reshape(n - 1, m, -1, 3)
             c_covs = c_covs.reshape(n - 1, m, -1, 6)
-            best = self.select(c_means, c_covs, means, covs)
-            rows = np.arange(n - 1)
+            c_logdet = c_logdet.reshape(n - 1, m, -1)
+            best = self.select(c_means, c_covs, means, covs, c_logdet, logdet)
             particles[1:] = cands[rows, best]
             means = np.concatenate([means[:1], c_means[rows, best]])
             covs = np.concatenate([covs[:1], c_covs[rows, best]])
+            logdet = np.concatenate([logdet[:1], c_logdet[rows, best]])  # log_det of the new covs
         return particles, means, covs
 
     def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
