@@ -235,6 +235,16 @@ class Controller(ABC):
         self.rollouts += controls.shape[0]
         return self.model.rollout(state, controls)
 
+    def feasible_rollout(self, state: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``feasible(controls)`` and its counted rollout: one pass per sample on the truck's model
+        (the same values), the two calls on any other MotionModel."""
+        fused = getattr(self.model, "feasible_rollout", None)
+        if fused is None:
+            feasible = self.feasible(controls)
+            return feasible, self.rollout(state, feasible)
+        self.rollouts += controls.shape[0]
+        return fused(state, controls, self.command_in_effect)
+
     def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray) -> CostResult:
         # A single trajectory (the plan) keeps its per-term breakdown; sample batches do not.
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
@@ -322,8 +332,7 @@ def mppi_update(
         noise = controller.noise((num_samples,))
     if cfg.include_nominal and nominal_cost is None:
         noise[0] = 0.0
-    samples = controller.feasible(mean + noise)
-    states = controller.rollout(state, samples)
+    samples, states = controller.feasible_rollout(state, mean + noise)
     rolled_costs = controller.evaluate(states, samples, costmap, goal).total
     costs = rolled_costs
     if cfg.include_nominal and nominal_cost is not None:
