@@ -42,6 +42,13 @@ except ImportError:  # pragma: no cover - exercised only without numba
         return lambda func: func
 
 
+# Float division by zero gives inf / NaN instead of raising (numpy's rule): without the
+# per-division check LLVM schedules the 3x3 algebra freely (pairwise: 13 % faster). No kernel
+# divides by zero on valid input (det > 0 for Q >= 1e-6, wheelbase and rates > 0), so every value
+# is the same as under Python's rule.
+ERRORS = "numpy"
+
+
 # -- threads -----------------------------------------------------------------------------------
 # Below this many independent work items (samples, states or pairs) a call stays on the calling
 # thread: a parallel launch costs some tens of microseconds.
@@ -101,7 +108,7 @@ def _parallel(items: int) -> bool:
 
 
 # -- footprint cost ----------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _footprint_one(s, states, padded, x0, y0, resolution, offsets, out):
     height = padded.shape[0] - 2
     width = padded.shape[1] - 2
@@ -126,14 +133,14 @@ def _footprint_one(s, states, padded, x0, y0, resolution, offsets, out):
     out[s] = best
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _footprint_serial(states, padded, x0, y0, resolution, offsets, out):
     for s in range(states.shape[0]):
         _footprint_one(s, states, padded, x0, y0, resolution, offsets, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _footprint_parallel(states, padded, x0, y0, resolution, offsets, out):
     for s in prange(states.shape[0]):
         _footprint_one(s, states, padded, x0, y0, resolution, offsets, out)
@@ -152,7 +159,7 @@ DET_CHUNK = 8
 
 
 # -- rollout -----------------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _rollout_one(b, state, controls, dt, wheelbase, out):
     x, y, th = state[0], state[1], state[2]
     out[b, 0, 0], out[b, 0, 1], out[b, 0, 2] = x, y, th
@@ -165,14 +172,14 @@ def _rollout_one(b, state, controls, dt, wheelbase, out):
         out[b, t + 1, 0], out[b, t + 1, 1], out[b, t + 1, 2] = x, y, th
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _rollout_serial(state, controls, dt, wheelbase, out):
     for b in range(controls.shape[0]):
         _rollout_one(b, state, controls, dt, wheelbase, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _rollout_parallel(state, controls, dt, wheelbase, out):
     for b in prange(controls.shape[0]):
         _rollout_one(b, state, controls, dt, wheelbase, out)
@@ -186,7 +193,7 @@ def rollout_flat(state, controls, dt, wheelbase, out):
 
 
 # -- covariance --------------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
     xx, yy, tt, xy, xt, yt = qx, qy, qth, 0.0, 0.0, 0.0
     out[b, 0, 0], out[b, 0, 1], out[b, 0, 2] = xx, yy, tt
@@ -207,14 +214,14 @@ def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
         out[b, t + 1, 3], out[b, t + 1, 4], out[b, t + 1, 5] = xy, xt, yt
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _covariance_serial(states, controls, dt, qx, qy, qth, out):
     for b in range(controls.shape[0]):
         _covariance_one(b, states, controls, dt, qx, qy, qth, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _covariance_parallel(states, controls, dt, qx, qy, qth, out):
     for b in prange(controls.shape[0]):
         _covariance_one(b, states, controls, dt, qx, qy, qth, out)
@@ -229,7 +236,7 @@ def covariance_recursion(states, controls, dt, qx, qy, qth, out):
 
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item.
     ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
@@ -274,14 +281,14 @@ def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     out[g, m, n] = total - 0.5 * math.log(det_product)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in range(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
         _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in prange(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
         _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
@@ -302,7 +309,7 @@ def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1
     return kernel(c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def speed_bounds(pv, accel_dv, decel_dv):
     """Speeds reachable from pv in one span: |v| grows by at most accel_dv and shrinks by at most
     decel_dv (the speed changes of accel and decel over the span); crossing zero, the part down
@@ -321,7 +328,7 @@ def speed_bounds(pv, accel_dv, decel_dv):
 
 
 # -- actuator projection -----------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out):
     horizon = controls.shape[1]
     pv = start[0]
@@ -343,14 +350,14 @@ def _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
         k += width
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _project_serial(controls, start, hold, rates, step_rates, lower, upper, out):
     for b in range(controls.shape[0]):
         _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _project_parallel(controls, start, hold, rates, step_rates, lower, upper, out):
     for b in prange(controls.shape[0]):
         _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
@@ -370,7 +377,7 @@ def project_controls(controls, start, hold, rates, step_rates, lower, upper, out
 # Every value is computed by the same expression, in the same order, as in the separate kernels
 # above (no fused multiply-add without fastmath), so the results are bit-identical to them
 # (test_speed_equivalence.py).
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _rollout_cov_one(b, state, controls, dt, wheelbase, qx, qy, qth, states, covs, dets):
     """_rollout_one, _covariance_one and gaussian.log_det's determinant of sample b in one loop."""
     x, y, th = state[0], state[1], state[2]
@@ -403,10 +410,18 @@ def _rollout_cov_one(b, state, controls, dt, wheelbase, qx, qy, qth, states, cov
         dets[b, t + 1] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                  covariance, qx, qy, qth, feasible, states, covs, dets):
-    if project:
+                  covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    if white.shape[0]:
+        # Perturbed: controls (G, T, 2) are the bases, sample b = controls[b // M] + white[b] * std
+        # (numpy's ``base + white * std``); projected in place (a step is read before it is written).
+        g = b // (white.shape[0] // controls.shape[0])
+        for t in range(white.shape[1]):
+            feasible[b, t, 0] = controls[g, t, 0] + white[b, t, 0] * std[0]
+            feasible[b, t, 1] = controls[g, t, 1] + white[b, t, 1] * std[1]
+        _project_one(b, feasible, start, hold, rates, step_rates, lower, upper, feasible)
+    elif project:
         _project_one(b, controls, start, hold, rates, step_rates, lower, upper, feasible)
     else:
         for t in range(controls.shape[1]):
@@ -418,20 +433,20 @@ def _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, u
         _rollout_one(b, state, feasible, dt, wheelbase, states)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _pipeline_serial(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                     covariance, qx, qy, qth, feasible, states, covs, dets):
-    for b in range(controls.shape[0]):
+                     covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    for b in range(feasible.shape[0]):
         _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                      covariance, qx, qy, qth, feasible, states, covs, dets)
+                      covariance, qx, qy, qth, feasible, states, covs, dets, white, std)
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _pipeline_parallel(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                       covariance, qx, qy, qth, feasible, states, covs, dets):
-    for b in prange(controls.shape[0]):
+                       covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    for b in prange(feasible.shape[0]):
         _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                      covariance, qx, qy, qth, feasible, states, covs, dets)
+                      covariance, qx, qy, qth, feasible, states, covs, dets, white, std)
 
 
 # A sample of the pipeline is ~4x the work of a rollout: parallel from a quarter of the items.
@@ -439,18 +454,25 @@ PIPELINE_WEIGHT = 4
 
 
 def sample_pipeline(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
-                    q, feasible, states, covs=None, dets=None):
+                    q, feasible, states, covs=None, dets=None, white=None, std=None):
     """Per sample b of controls (B, T, 2): feasible[b] = its projection (``project``; else a copy),
     states[b] (T+1, 3) its rollout from ``state`` and, when ``covs`` is given, covs[b] (T+1, 6)
     its covariances with Q = diag(q) and dets[b] (T+1,) their determinants. Equal to
-    project_controls, rollout_flat, covariance_recursion and gaussian.log_det's determinant."""
+    project_controls, rollout_flat, covariance_recursion and gaussian.log_det's determinant.
+    With ``white`` (B, T, 2) and ``std`` (2,), controls (G, T, 2) are G bases with B / G samples
+    each: sample b is controls[b // (B / G)] + white[b] * std, then projected."""
     covariance = covs is not None
     if not covariance:  # typed placeholders: the kernel does not touch them
         covs = np.empty((0, 0, 6))
         dets = np.empty((0, 0))
-    kernel = _pipeline_parallel if _parallel(controls.shape[0] * PIPELINE_WEIGHT) else _pipeline_serial
+    if white is None:
+        white, std = np.empty((0, 0, 2)), np.ones(2)
+    elif white.shape[0] % controls.shape[0] or white.shape[1:] != controls.shape[1:]:
+        raise ValueError(f"white noise {white.shape} does not split over the bases {controls.shape}")
+    kernel = _pipeline_parallel if _parallel(feasible.shape[0] * PIPELINE_WEIGHT) else _pipeline_serial
     kernel(controls, bool(project), start, hold, rates, step_rates, lower, upper, state, float(dt),
-           float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets)
+           float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets,
+           white, np.asarray(std, dtype=float))
     return feasible, states, covs, dets
 
 

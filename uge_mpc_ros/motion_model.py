@@ -107,26 +107,39 @@ class BicycleActuatorModel(BicycleModel):
 
     def feasible_distributions(self, state0: np.ndarray, controls: np.ndarray, q: np.ndarray,
                                start_command: np.ndarray | None = None, project: bool = True,
+                               white: np.ndarray | None = None, std: np.ndarray | None = None,
                                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """UGE's Gaussian trajectories of controls (B, T, 2): (feasible controls (B, T, 2), means
         (B, T+1, 3), covariances (B, T+1, 6), their log dets (B, T+1)), the same values as
         ``project`` (skipped with ``project=False``: the controls are used as given),
-        ``rollout``, ``covariances`` and ``gaussian.log_det``, in one pass per sample."""
-        if not self._own_pipeline():
+        ``rollout``, ``covariances`` and ``gaussian.log_det``, in one pass per sample.
+
+        With ``white`` (G, M, T, 2) and ``std`` (2,), ``controls`` (G, T, 2) are bases and the
+        G * M samples are ``controls[:, None] + white * std`` (flattened), projected."""
+        if white is not None:
+            if controls.ndim != 3 or white.ndim != 4 or white.shape[0] != controls.shape[0] \
+                    or white.shape[2:] != controls.shape[1:]:
+                raise ValueError(f"white noise {white.shape} does not fit the bases {controls.shape}")
+            if not self._own_pipeline():  # numpy's path, the same values
+                return self.feasible_distributions(state0, (controls[:, None] + white * std).reshape(
+                    (-1,) + controls.shape[1:]), q, start_command, True)
+        elif not self._own_pipeline():
             feasible = self.project(controls, start_command) if project else np.asarray(controls, float)
             states = self.rollout(state0, feasible)
             covs = self.covariances(states, feasible, q)
             return feasible, states, covs, log_det(covs)
         controls, start = self._pipeline_inputs(controls, start_command)
-        batch, horizon = controls.shape[:2]
-        feasible = np.empty_like(controls)
+        batch = controls.shape[0] if white is None else white.shape[0] * white.shape[1]
+        horizon = controls.shape[1]
+        flat_white = None if white is None else np.ascontiguousarray(white, dtype=float).reshape(batch, horizon, 2)
+        feasible = np.empty((batch, horizon, 2))
         states = np.empty((batch, horizon + 1, 3))
         covs = np.empty((batch, horizon + 1, 6))
         dets = np.empty((batch, horizon + 1))
         a = self.actuator
         kernels.sample_pipeline(controls, project, start, a.hold, a.rates, a.step_rates, a.lower, a.upper,
                                 np.asarray(state0, float), self.dt, self.vehicle.wheelbase,
-                                np.asarray(q, float), feasible, states, covs, dets)
+                                np.asarray(q, float), feasible, states, covs, dets, flat_white, std)
         return feasible, states, covs, np.log(dets, out=dets)  # np.log as in log_det: the same bits
 
     def _pipeline_inputs(self, controls: np.ndarray, start_command: np.ndarray | None

@@ -225,10 +225,14 @@ class Controller(ABC):
         """Gaussian control perturbations (..., T, 2): i.i.d. per step with std ``noise_std``
         ("control"), or a random walk over the steps ending at that std ("rate")."""
         horizon = self.config.horizon
-        white = self.rng.standard_normal(shape + (horizon, 2))
+        white = self.white_noise(shape)
         if self.config.noise_space == "control":
             return white * self.noise_std
         return np.cumsum(white * (self.noise_std / math.sqrt(horizon)), axis=-2)
+
+    def white_noise(self, shape: tuple[int, ...]) -> np.ndarray:
+        """The standard normal draw (..., T, 2) behind ``noise`` (one stream: the same draws)."""
+        return self.rng.standard_normal(shape + (self.config.horizon, 2))
 
     def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
         """Counted rollout of (already clipped) controls (B, T, 2)."""

@@ -171,6 +171,19 @@ class UgeMpc(Controller):
         self.rollouts += controls.shape[0]
         return fused(state, controls, self._q, self.command_in_effect, project)
 
+    def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int
+                                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``_feasible_distributions`` of the (G * M, T, 2) candidates ``bases[:, None] +
+        noise((G, m))``: on the truck's model with control-space noise the perturbation is
+        added inside the one pass (the same values as numpy's ``base + white * std``)."""
+        fused = getattr(self.model, "feasible_distributions", None)
+        if fused is None or self.config.noise_space != "control":
+            raw = bases[:, None] + self.noise((bases.shape[0], m))
+            return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
+        white = self.white_noise((bases.shape[0], m))
+        self.rollouts += bases.shape[0] * m
+        return fused(state, bases, self._q, self.command_in_effect, True, white, self.noise_std)
+
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
         cfg: UgeConfig = self.config
@@ -186,8 +199,7 @@ class UgeMpc(Controller):
             return particles, means, covs
         rows = np.arange(n - 1)
         for _ in range(cfg.iterations):
-            raw = particles[1:, None] + self.noise((n - 1, m))
-            cands, c_means, c_covs, c_logdet = self._feasible_distributions(state, raw.reshape(-1, horizon, 2))
+            cands, c_means, c_covs, c_logdet = self._candidate_distributions(state, particles[1:], m)
             cands = cands.reshape(n - 1, m, horizon, 2)
             c_means = c_means.reshape(n - 1, m, -1, 3)
             c_covs = c_covs.reshape(n - 1, m, -1, 6)
