@@ -176,7 +176,7 @@ print(json.dumps([after_warm_up, compiled(), status]))
     warm, cycled, status = json.loads(run.stdout.splitlines()[-1])
     assert status == "driving"
     assert warm == cycled
-    assert warm["_rollout_parallel"] >= 1 and warm["_pairs_parallel"] >= 1  # the threaded paths ran
+    assert warm["_pipeline_parallel"] >= 1 and warm["_pairs_parallel"] >= 1  # the threaded paths ran
 
 
 def test_node_parameter_threads_defaults_to_the_cores_and_refuses_below_one():

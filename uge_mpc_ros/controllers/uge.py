@@ -177,7 +177,8 @@ class UgeMpc(Controller):
         noise((G, m))``: on the truck's model with control-space noise the perturbation is
         added inside the one pass (the same values as numpy's ``base + white * std``)."""
         fused = getattr(self.model, "feasible_distributions", None)
-        if fused is None or self.config.noise_space != "control":
+        own_noise = "noise" not in vars(self) and type(self).noise is Controller.noise  # not scripted
+        if fused is None or self.config.noise_space != "control" or not own_noise:
             raw = bases[:, None] + self.noise((bases.shape[0], m))
             return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
         white = self.white_noise((bases.shape[0], m))
