@@ -375,3 +375,48 @@ def test_pairs_left_out_are_exactly_the_masked_ones():
     assert np.array_equal(pairwise_log_bhattacharyya(c_means, c_covs, means, p_covs), full)
     assert np.array_equal(controller.select(c_means, c_covs, means, p_covs),
                           np.argmax(overlap_score(full, ~own), axis=-1))
+
+
+def test_noise_drawn_ahead_is_the_generators_own_stream():
+    """Whatever the chunks and the takes, the read-ahead hands out the generator's stream in order,
+    and beyond what was scheduled it draws directly (same numbers again)."""
+    from uge_mpc_ros.controllers.noise_ahead import NoiseAhead
+
+    ahead = NoiseAhead(np.random.default_rng(21))
+    ahead.schedule([5, 7, 0, 3])
+    taken = [ahead.take(k) for k in (4, 8, 5)]  # across chunk borders; the last one past the end
+    assert ahead.idle()
+    expected = np.random.default_rng(21).standard_normal(17)
+    assert np.array_equal(np.concatenate(taken), expected)
+    exact = NoiseAhead(np.random.default_rng(3))
+    exact.schedule([6])
+    assert np.array_equal(exact.take(6), np.random.default_rng(3).standard_normal(6))
+
+
+def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(cluttered, monkeypatch):
+    """With 2 threads the helper draws every chunk of the step (the comparison with the reference
+    above then covers it); nothing is left over, and a reseed drops the read-ahead."""
+    import threading
+
+    from uge_mpc_ros.controllers import noise_ahead
+
+    if kernels.max_threads() < 2:
+        pytest.skip("numba has one thread only")
+    drawn = []
+    real = noise_ahead.NoiseAhead.schedule
+    monkeypatch.setattr(noise_ahead.NoiseAhead, "schedule", lambda self, counts: drawn.append(list(counts)) or real(self, counts))
+    kernels.set_threads(2)
+    try:
+        controller = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 512, seed=1), "horizon": 40})
+        costmap, start, goal = cluttered
+        controller.step(start, costmap, goal[:2])
+        controller.step(start, costmap, goal[:2])
+    finally:
+        kernels.set_threads(1)
+    cfg = controller.config
+    chunk = (cfg.num_particles - 1) * cfg.candidates * 40 * 2
+    assert drawn == [[chunk] * cfg.iterations + [cfg.mppi_samples * 80]] * 2
+    assert controller._noise_ahead.idle()
+    assert any(t.name.startswith("uge-noise-ahead") for t in threading.enumerate())
+    controller.reset(seed=4)
+    assert controller._noise_ahead is None

@@ -147,6 +147,7 @@ class Controller(ABC):
         self.model = model
         self.noise_std = np.asarray(config.noise_std, dtype=float)
         self.rng = np.random.default_rng(config.seed)
+        self._noise_ahead = None  # noise_ahead.NoiseAhead while a method draws ahead
         self.rollouts = 0
         # The command the vehicle executes now: every sequence starts from it (actuator.py).
         # The navigator sets it each cycle to the command it last published.
@@ -159,6 +160,7 @@ class Controller(ABC):
         """Start over from a nominal sequence (default: standing still), optionally reseeded."""
         if seed is not None:
             self.rng = np.random.default_rng(seed)
+            self._noise_ahead = None  # drawn from the old generator
         if nominal is None:
             nominal = np.zeros((self.config.horizon, 2))
         nominal = np.asarray(nominal, dtype=float)
@@ -231,8 +233,20 @@ class Controller(ABC):
         return np.cumsum(white * (self.noise_std / math.sqrt(horizon)), axis=-2)
 
     def white_noise(self, shape: tuple[int, ...]) -> np.ndarray:
-        """The standard normal draw (..., T, 2) behind ``noise`` (one stream: the same draws)."""
-        return self.rng.standard_normal(shape + (self.config.horizon, 2))
+        """The standard normal draw (..., T, 2) behind ``noise``: from the generator, or the same
+        numbers from what a method drew ahead of it (noise_ahead.py)."""
+        full = shape + (self.config.horizon, 2)
+        ahead = self._noise_ahead
+        if ahead is not None:
+            if ahead.rng is self.rng:
+                return ahead.take(math.prod(full)).reshape(full)
+            self._noise_ahead = None  # the generator was replaced: what was drawn ahead is void
+        return self.rng.standard_normal(full)
+
+    def _own_noise(self) -> bool:
+        """``noise`` and ``white_noise`` are the base class's (not scripted on the instance by a test)."""
+        return (not {"noise", "white_noise"} & vars(self).keys() and type(self).noise is Controller.noise
+                and type(self).white_noise is Controller.white_noise)
 
     def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
         """Counted rollout of (already clipped) controls (B, T, 2)."""

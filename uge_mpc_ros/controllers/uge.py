@@ -21,9 +21,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import kernels
 from ..costmap import Costmap
 from ..gaussian import hellinger_sq, log_det, pairwise_log_bhattacharyya
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
+from .noise_ahead import NoiseAhead
 from ..param_meta import param
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
@@ -171,14 +173,27 @@ class UgeMpc(Controller):
         self.rollouts += controls.shape[0]
         return fused(state, controls, self._q, self.command_in_effect, project)
 
+    def _read_ahead(self, n: int, m: int) -> None:
+        """With kernel threads, the rest of this step's noise (every iteration's candidates, then
+        the MPPI samples) is drawn on a helper thread while this one runs the kernels: the same
+        numbers in the same order (noise_ahead.py), so the plans do not change."""
+        if kernels.get_threads() <= 1 or not self._own_noise():
+            return
+        if self._noise_ahead is None or self._noise_ahead.rng is not self.rng:
+            self._noise_ahead = NoiseAhead(self.rng)
+        if not self._noise_ahead.idle():
+            return  # something drawn ahead is still to be taken: never read further ahead
+        per = self.config.horizon * 2
+        self._noise_ahead.schedule([(n - 1) * m * per] * self.config.separation_iterations
+                                   + [self.config.mppi_samples * per])
+
     def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int
                                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``_feasible_distributions`` of the (G * M, T, 2) candidates ``bases[:, None] +
         noise((G, m))``: on the truck's model with control-space noise the perturbation is
         added inside the one pass (the same values as numpy's ``base + white * std``)."""
         fused = getattr(self.model, "feasible_distributions", None)
-        own_noise = "noise" not in vars(self) and type(self).noise is Controller.noise  # not scripted
-        if fused is None or self.config.noise_space != "control" or not own_noise:
+        if fused is None or self.config.noise_space != "control" or not self._own_noise():
             raw = bases[:, None] + self.noise((bases.shape[0], m))
             return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
         white = self.white_noise((bases.shape[0], m))
@@ -195,6 +210,7 @@ class UgeMpc(Controller):
             particles[1:] = self.feasible(self._kept)
         else:
             particles[1:] = self.feasible(self.nominal + self.noise((n - 1,)))
+        self._read_ahead(n, m)
         _, means, covs, logdet = self._feasible_distributions(state, particles, project=False)
         if not cfg.separation:
             return particles, means, covs
