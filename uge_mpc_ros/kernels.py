@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 
 import numpy as np
 
@@ -55,6 +56,7 @@ ERRORS = "numpy"
 MIN_PARALLEL_ITEMS = 64
 _threads = 1  # what set_threads asked for; the library default is one thread
 _pool_pid: int | None = None  # the process that started numba's thread pool
+_thread_state = threading.local()  # .threads: what this thread last gave numba.set_num_threads
 
 
 def available_cores() -> int:
@@ -102,8 +104,10 @@ def _parallel(items: int) -> bool:
         # (GNU OpenMP aborts the child), so this process stays on the plain variants (same results).
         return False
     # numba's thread count is per calling thread (a ROS executor thread starts at the default).
-    if numba.get_num_threads() != _threads:
+    # Remembered per thread: asking numba costs ~10 us a call, ~0.4 ms of a 512-sample step.
+    if getattr(_thread_state, "threads", None) != _threads:
         numba.set_num_threads(_threads)
+        _thread_state.threads = _threads
     return True
 
 
