@@ -394,8 +394,9 @@ def test_noise_drawn_ahead_is_the_generators_own_stream():
 
 
 def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(cluttered, monkeypatch):
-    """With 2 threads the helper draws every chunk of the step (the comparison with the reference
-    above then covers it); nothing is left over, and a reseed drops the read-ahead."""
+    """With 2 threads the helper draws every noise chunk of the step but the first iteration's,
+    one ahead of its use (the comparison with the reference above then covers it); nothing is
+    left over, and a reseed drops the read-ahead."""
     import threading
 
     from uge_mpc_ros.controllers import noise_ahead
@@ -415,7 +416,7 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
         kernels.set_threads(1)
     cfg = controller.config
     chunk = (cfg.num_particles - 1) * cfg.candidates * 40 * 2
-    assert drawn == [[chunk] * cfg.iterations + [cfg.mppi_samples * 80]] * 2
+    assert drawn == ([[chunk]] * (cfg.iterations - 1) + [[cfg.mppi_samples * 80]]) * 2  # one draw ahead
     assert controller._noise_ahead.idle()
     assert any(t.name.startswith("uge-noise-ahead") for t in threading.enumerate())
     controller.reset(seed=4)

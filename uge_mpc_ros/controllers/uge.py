@@ -173,30 +173,31 @@ class UgeMpc(Controller):
         self.rollouts += controls.shape[0]
         return fused(state, controls, self._q, self.command_in_effect, project)
 
-    def _read_ahead(self, n: int, m: int) -> None:
-        """With kernel threads, the rest of this step's noise (every iteration's candidates, then
-        the MPPI samples) is drawn on a helper thread while this one runs the kernels: the same
-        numbers in the same order (noise_ahead.py), so the plans do not change."""
+    def _read_ahead(self, count: int) -> None:
+        """With kernel threads, the next draw of ``count`` variates (the next iteration's
+        candidates, or the MPPI samples after the last one) is made on a helper thread while this
+        one runs the kernels: the same numbers in the same order (noise_ahead.py), so the plans do
+        not change. One draw ahead at most: the helper's work is spread over the iterations."""
         if kernels.get_threads() <= 1 or not self._own_noise():
             return
         if self._noise_ahead is None or self._noise_ahead.rng is not self.rng:
             self._noise_ahead = NoiseAhead(self.rng)
-        if not self._noise_ahead.idle():
-            return  # something drawn ahead is still to be taken: never read further ahead
-        per = self.config.horizon * 2
-        self._noise_ahead.schedule([(n - 1) * m * per] * self.config.separation_iterations
-                                   + [self.config.mppi_samples * per])
+        if self._noise_ahead.idle():
+            self._noise_ahead.schedule([count])
 
-    def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int
+    def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int, next_draw: int
                                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``_feasible_distributions`` of the (G * M, T, 2) candidates ``bases[:, None] +
         noise((G, m))``: on the truck's model with control-space noise the perturbation is
-        added inside the one pass (the same values as numpy's ``base + white * std``)."""
+        added inside the one pass (the same values as numpy's ``base + white * std``).
+        ``next_draw``: the size of the step's next noise draw, read ahead with threads."""
         fused = getattr(self.model, "feasible_distributions", None)
         if fused is None or self.config.noise_space != "control" or not self._own_noise():
             raw = bases[:, None] + self.noise((bases.shape[0], m))
+            self._read_ahead(next_draw)
             return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
         white = self.white_noise((bases.shape[0], m))
+        self._read_ahead(next_draw)
         self.rollouts += bases.shape[0] * m
         return fused(state, bases, self._q, self.command_in_effect, True, white, self.noise_std)
 
@@ -210,13 +211,14 @@ class UgeMpc(Controller):
             particles[1:] = self.feasible(self._kept)
         else:
             particles[1:] = self.feasible(self.nominal + self.noise((n - 1,)))
-        self._read_ahead(n, m)
         _, means, covs, logdet = self._feasible_distributions(state, particles, project=False)
         if not cfg.separation:
             return particles, means, covs
         rows = np.arange(n - 1)
-        for _ in range(cfg.iterations):
-            cands, c_means, c_covs, c_logdet = self._candidate_distributions(state, particles[1:], m)
+        per_iteration, mppi = (n - 1) * m * horizon * 2, cfg.mppi_samples * horizon * 2
+        for k in range(cfg.iterations):
+            next_draw = per_iteration if k + 1 < cfg.iterations else mppi
+            cands, c_means, c_covs, c_logdet = self._candidate_distributions(state, particles[1:], m, next_draw)
             cands = cands.reshape(n - 1, m, horizon, 2)
             c_means = c_means.reshape(n - 1, m, -1, 3)
             c_covs = c_covs.reshape(n - 1, m, -1, 6)
