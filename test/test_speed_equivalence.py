@@ -399,7 +399,7 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
     left over, and a reseed drops the read-ahead."""
     import threading
 
-    from uge_mpc_ros.controllers import noise_ahead
+    from uge_mpc_ros.controllers import noise_ahead, uge
 
     if kernels.max_threads() < 2:
         pytest.skip("numba has one thread only")
@@ -408,15 +408,18 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
     monkeypatch.setattr(noise_ahead.NoiseAhead, "schedule", lambda self, counts: drawn.append(list(counts)) or real(self, counts))
     kernels.set_threads(2)
     try:
-        controller = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 512, seed=1), "horizon": 40})
+        controller = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 2048, seed=1), "horizon": 80})
         costmap, start, goal = cluttered
         controller.step(start, costmap, goal[:2])
         controller.step(start, costmap, goal[:2])
+        small = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 512, seed=1), "horizon": 40})
+        small.step(start, costmap, goal[:2])  # its draws are below READ_AHEAD_MIN: none ahead
     finally:
         kernels.set_threads(1)
     cfg = controller.config
-    chunk = (cfg.num_particles - 1) * cfg.candidates * 40 * 2
-    assert drawn == ([[chunk]] * (cfg.iterations - 1) + [[cfg.mppi_samples * 80]]) * 2  # one draw ahead
+    chunk = (cfg.num_particles - 1) * cfg.candidates * 80 * 2
+    assert chunk >= uge.READ_AHEAD_MIN > (small.config.num_particles - 1) * small.config.candidates * 40 * 2
+    assert drawn == ([[chunk]] * (cfg.iterations - 1) + [[cfg.mppi_samples * 160]]) * 2  # one draw ahead
     assert controller._noise_ahead.idle()
     assert any(t.name.startswith("uge-noise-ahead") for t in threading.enumerate())
     controller.reset(seed=4)

@@ -41,6 +41,9 @@ SELECTIONS = ("hellinger", "random", "euclidean", "hellinger_sum")
 # "best_and_nominal" (when an explored particle is the cheapest, half of them around it and half
 # around the warm start, and the cheaper update wins; docs/algorithms-notes.md, "Loops").
 REFINES = ("best", "best_and_nominal")
+# Smaller noise draws are made on the calling thread: below ~0.2 ms of drawing, handing a draw to
+# the helper thread (queue, wake-up, the GIL) measured no gain (docs/performance.md).
+READ_AHEAD_MIN = 16384
 
 
 def overlap_score(log_bc: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -178,7 +181,7 @@ class UgeMpc(Controller):
         candidates, or the MPPI samples after the last one) is made on a helper thread while this
         one runs the kernels: the same numbers in the same order (noise_ahead.py), so the plans do
         not change. One draw ahead at most: the helper's work is spread over the iterations."""
-        if kernels.get_threads() <= 1 or not self._own_noise():
+        if kernels.get_threads() <= 1 or count < READ_AHEAD_MIN or not self._own_noise():
             return
         if self._noise_ahead is None or self._noise_ahead.rng is not self.rng:
             self._noise_ahead = NoiseAhead(self.rng)
