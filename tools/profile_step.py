@@ -4,8 +4,9 @@ functions' own time grouped into kernels (parallel over samples), serial numpy a
 
     .venv/bin/python tools/profile_step.py --method uge --budgets 512,2048 --threads 1,2
 
-Prints a markdown table: per budget and thread count the median step (ms, wall clock, with the
-profiler's overhead) and each group's share of the profiled time. Run it on another checkout with
+Prints a markdown table: per budget and thread count the median step (ms of CPU time by default,
+or of the wall clock with --timer wall; with the profiler's overhead) and each group's share of
+the profiled time. Run it on another checkout with
 PYTHONPATH=that/checkout to profile that code with the same groups.
 """
 
@@ -45,7 +46,7 @@ def group_of(filename: str, function: str) -> str:
     return "Python and numpy glue"
 
 
-def profile(method: str, budget: int, threads: int, steps: int) -> tuple[float, dict[str, float]]:
+def profile(method: str, budget: int, threads: int, steps: int, timer: str = "cpu") -> tuple[float, dict[str, float]]:
     from uge_mpc_ros import kernels
     from uge_mpc_ros.bench.latency import scene
     from uge_mpc_ros.bench.settings import method_settings
@@ -58,18 +59,21 @@ def profile(method: str, budget: int, threads: int, steps: int) -> tuple[float, 
     goal = world.goals[0]
     controller = make_controller(method, VehicleConfig(), CostConfig(),
                                  **{**method_settings(method, budget, 0), "horizon": 80})
-    profiler = cProfile.Profile()
+    # "cpu": the process's CPU time (all its threads), robust to other load on the machine but
+    # with 2 threads a share of the work, not of the latency; "wall": the clock.
+    clock = time.process_time if timer == "cpu" else time.perf_counter
+    profiler = cProfile.Profile(clock)
     times = []
     for pose, costmap in scenes:
         controller.reset()
         for _ in range(5):  # warm start (and compile) outside the profile
             controller.step(pose, costmap, goal)
         for _ in range(steps):
-            start = time.perf_counter()
+            start = clock()
             profiler.enable()
             controller.step(pose, costmap, goal)
             profiler.disable()
-            times.append(time.perf_counter() - start)
+            times.append(clock() - start)
     shares: dict[str, float] = {}
     for (filename, _, function), (_, _, own, _, _) in pstats.Stats(profiler).stats.items():
         shares[group_of(filename, function)] = shares.get(group_of(filename, function), 0.0) + own
@@ -83,13 +87,15 @@ def main() -> None:
     parser.add_argument("--budgets", default="512,2048")
     parser.add_argument("--threads", default="1,2")
     parser.add_argument("--steps", type=int, default=10, help="profiled steps per scene (4 scenes)")
+    parser.add_argument("--timer", choices=("cpu", "wall"), default="cpu",
+                        help="cpu: the process's CPU time (robust to load; default), wall: the clock")
     args = parser.parse_args()
     columns = [(int(b), int(t)) for b in args.budgets.split(",") for t in args.threads.split(",")]
-    results = {col: profile(args.method, *col, args.steps) for col in columns}
+    results = {col: profile(args.method, *col, args.steps, args.timer) for col in columns}
     names = [name for name, _ in GROUPS] + ["Python and numpy glue"]
     print("| share of the step | " + " | ".join(f"{b}, {t} thr" for b, t in columns) + " |")
     print("|---|" + "---|" * len(columns))
-    print("| median step (ms, profiled) | " + " | ".join(f"{results[c][0]:.2f}" for c in columns) + " |")
+    print(f"| median step (ms {args.timer}, profiled) | " + " | ".join(f"{results[c][0]:.2f}" for c in columns) + " |")
     for name in names:
         mark = " (prange)" if name in PARALLEL else ""
         print(f"| {name}{mark} | " + " | ".join(f"{100 * results[c][1].get(name, 0.0):.1f} %" for c in columns) + " |")

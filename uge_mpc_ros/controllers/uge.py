@@ -16,6 +16,7 @@ farthest (summed Euclidean distance of the positions) from the other particles' 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -44,6 +45,14 @@ REFINES = ("best", "best_and_nominal")
 # Smaller noise draws are made on the calling thread: below ~0.2 ms of drawing, handing a draw to
 # the helper thread (queue, wake-up, the GIL) measured no gain (docs/performance.md).
 READ_AHEAD_MIN = 16384
+
+
+@functools.lru_cache(maxsize=16)
+def _other_particles(n: int) -> np.ndarray:
+    """(N-1, 1, N) mask: candidate of particle i+1 vs particle n != i+1 (read-only, cached)."""
+    mask = ~np.eye(n, dtype=bool)[1:][:, None, :]
+    mask.flags.writeable = False
+    return mask
 
 
 def overlap_score(log_bc: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -141,7 +150,7 @@ class UgeMpc(Controller):
         the covariances' log dets when the caller has them)."""
         cfg: UgeConfig = self.config
         n, m = means.shape[0], c_means.shape[1]
-        mask = ~np.eye(n, dtype=bool)[1:][:, None, :]  # candidate of particle i+1 vs n != i+1
+        mask = _other_particles(n)
         if cfg.selection == "random":
             return self._select_rng.integers(0, m, size=n - 1)
         if cfg.selection == "euclidean":
@@ -227,10 +236,11 @@ class UgeMpc(Controller):
             c_covs = c_covs.reshape(n - 1, m, -1, 6)
             c_logdet = c_logdet.reshape(n - 1, m, -1)
             best = self.select(c_means, c_covs, means, covs, c_logdet, logdet)
+            # In place: these arrays are this call's own (the values of concatenating row 0 and the kept rows).
             particles[1:] = cands[rows, best]
-            means = np.concatenate([means[:1], c_means[rows, best]])
-            covs = np.concatenate([covs[:1], c_covs[rows, best]])
-            logdet = np.concatenate([logdet[:1], c_logdet[rows, best]])  # log_det of the new covs
+            means[1:] = c_means[rows, best]
+            covs[1:] = c_covs[rows, best]
+            logdet[1:] = c_logdet[rows, best]  # log_det of the new covs
         return particles, means, covs
 
     def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
