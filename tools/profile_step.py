@@ -46,7 +46,8 @@ def group_of(filename: str, function: str) -> str:
     return "Python and numpy glue"
 
 
-def profile(method: str, budget: int, threads: int, steps: int, timer: str = "cpu") -> tuple[float, dict[str, float]]:
+def profile(method: str, budget: int, threads: int, steps: int, timer: str = "cpu",
+            profiled: bool = True) -> tuple[float, dict[str, float]]:
     from uge_mpc_ros import kernels
     from uge_mpc_ros.bench.latency import scene
     from uge_mpc_ros.bench.settings import method_settings
@@ -70,10 +71,14 @@ def profile(method: str, budget: int, threads: int, steps: int, timer: str = "cp
             controller.step(pose, costmap, goal)
         for _ in range(steps):
             start = clock()
-            profiler.enable()
+            if profiled:
+                profiler.enable()
             controller.step(pose, costmap, goal)
-            profiler.disable()
+            if profiled:
+                profiler.disable()
             times.append(clock() - start)
+    if not profiled:
+        return float(np.median(times)) * 1e3, {}
     shares: dict[str, float] = {}
     for (filename, _, function), (_, _, own, _, _) in pstats.Stats(profiler).stats.items():
         shares[group_of(filename, function)] = shares.get(group_of(filename, function), 0.0) + own
@@ -89,8 +94,16 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=10, help="profiled steps per scene (4 scenes)")
     parser.add_argument("--timer", choices=("cpu", "wall"), default="cpu",
                         help="cpu: the process's CPU time (robust to load; default), wall: the clock")
+    parser.add_argument("--plain", action="store_true",
+                        help="no profiler: print the median step time per budget and thread count only")
     args = parser.parse_args()
     columns = [(int(b), int(t)) for b in args.budgets.split(",") for t in args.threads.split(",")]
+    if args.plain:
+        for col in columns:
+            print(f"{args.method} budget {col[0]} threads {col[1]}: median step "
+                  f"{profile(args.method, *col, args.steps, args.timer, profiled=False)[0]:.2f} ms ({args.timer})")
+        print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
+        return
     results = {col: profile(args.method, *col, args.steps, args.timer) for col in columns}
     names = [name for name, _ in GROUPS] + ["Python and numpy glue"]
     print("| share of the step | " + " | ".join(f"{b}, {t} thr" for b, t in columns) + " |")
