@@ -243,6 +243,11 @@ def cluttered() -> tuple[Costmap, np.ndarray, np.ndarray]:
     return Costmap.from_world(world, VehicleConfig()), np.asarray(world.start, float), np.asarray(world.goals[0], float)
 
 
+def _uge(budget: int, seed: int, horizon: int) -> UgeMpc:
+    return make_controller("uge", VehicleConfig(), CostConfig(),
+                           **{**method_settings("uge", budget, seed=seed), "horizon": horizon})
+
+
 def _run(controller, scene, steps: int = 4) -> list[np.ndarray]:
     """Warm-started MPC steps from a moving command in effect: everything a plan reports."""
     costmap, start, goal = scene
@@ -264,7 +269,7 @@ def _assert_identical(new: list[np.ndarray], old: list[np.ndarray]) -> None:
     assert len(new) == len(old)
     for i, (a, b) in enumerate(zip(new, old)):
         assert a.shape == b.shape, i
-        assert np.array_equal(a, b), f"item {i} differs (max |diff| {np.max(np.abs(a - b)) if a.dtype != object else '-'})"
+        assert np.array_equal(a, b), f"item {i} differs"
 
 
 UGE_VARIANTS = [
@@ -311,11 +316,17 @@ def test_the_fast_path_is_the_one_taken(cluttered, monkeypatch):
     and never the separate stage kernels in its separation."""
     calls = {"pipeline": 0, "stages": 0}
     real = kernels.sample_pipeline
-    monkeypatch.setattr(kernels, "sample_pipeline", lambda *a, **k: calls.__setitem__("pipeline", calls["pipeline"] + 1) or real(*a, **k))
+    def counted(name, inner):
+        def wrapper(*args, **kwargs):
+            calls[name] += 1
+            return inner(*args, **kwargs)
+        return wrapper
+
+    monkeypatch.setattr(kernels, "sample_pipeline", counted("pipeline", real))
     for name in ("rollout_flat", "covariance_recursion"):
         inner = getattr(kernels, name)
-        monkeypatch.setattr(kernels, name, lambda *a, _f=inner, **k: calls.__setitem__("stages", calls["stages"] + 1) or _f(*a, **k))
-    controller = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 512, seed=1), "horizon": 40})
+        monkeypatch.setattr(kernels, name, counted("stages", inner))
+    controller = _uge(512, seed=1, horizon=40)
     costmap, start, goal = cluttered
     controller.step(start, costmap, goal[:2])
     assert calls["pipeline"] == 1 + 8 + 1  # the particles, 8 iterations of candidates, the MPPI samples
@@ -405,14 +416,18 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
         pytest.skip("numba has one thread only")
     drawn = []
     real = noise_ahead.NoiseAhead.schedule
-    monkeypatch.setattr(noise_ahead.NoiseAhead, "schedule", lambda self, counts: drawn.append(list(counts)) or real(self, counts))
+    def recorded(self, counts):
+        drawn.append(list(counts))
+        return real(self, counts)
+
+    monkeypatch.setattr(noise_ahead.NoiseAhead, "schedule", recorded)
     kernels.set_threads(2)
     try:
-        controller = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 2048, seed=1), "horizon": 80})
+        controller = _uge(2048, seed=1, horizon=80)
         costmap, start, goal = cluttered
         controller.step(start, costmap, goal[:2])
         controller.step(start, costmap, goal[:2])
-        small = make_controller("uge", VehicleConfig(), CostConfig(), **{**method_settings("uge", 512, seed=1), "horizon": 40})
+        small = _uge(512, seed=1, horizon=40)
         small.step(start, costmap, goal[:2])  # its draws are below READ_AHEAD_MIN: none ahead
     finally:
         kernels.set_threads(1)

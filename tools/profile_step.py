@@ -30,7 +30,8 @@ GROUPS = (
     ("projection+rollout+covariance kernels", r"kernels\.py:_(pipeline|rollout|covariance|project)_(serial|parallel)"),
     ("footprint kernel", r"kernels\.py:_footprint_(serial|parallel)"),
     ("noise draw (numpy ziggurat)", r"base\.py:(noise|white_noise)$|noise_ahead\.py:take"),
-    ("waiting for the noise helper thread", r"threading\.py:wait$|_base\.py:result$|:<method 'acquire' of '_thread\.lock"),
+    ("waiting for the noise helper thread",
+     r"threading\.py:wait$|_base\.py:result$|:<method 'acquire' of '_thread\.lock"),
     ("cost terms and rules (numpy)", r"cost\.py:|costmap\.py:footprint_cost$"),
     ("log det, selection, softmax (numpy)", r"gaussian\.py:|uge\.py:(overlap_score|select|euclidean_score)$|"
                                             r"base\.py:(softmax_weights|mppi_update)$|numeric\.py:tensordot"),
