@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import os
+import threading
 
 import numpy as np
 
@@ -42,12 +43,20 @@ except ImportError:  # pragma: no cover - exercised only without numba
         return lambda func: func
 
 
+# Float division by zero gives inf / NaN instead of raising (numpy's rule): without the
+# per-division check LLVM schedules the 3x3 algebra freely (pairwise: 13 % faster). No kernel
+# divides by zero on valid input (det > 0 for Q >= 1e-6, wheelbase and rates > 0), so every value
+# is the same as under Python's rule.
+ERRORS = "numpy"
+
+
 # -- threads -----------------------------------------------------------------------------------
 # Below this many independent work items (samples, states or pairs) a call stays on the calling
 # thread: a parallel launch costs some tens of microseconds.
 MIN_PARALLEL_ITEMS = 64
 _threads = 1  # what set_threads asked for; the library default is one thread
 _pool_pid: int | None = None  # the process that started numba's thread pool
+_thread_state = threading.local()  # .threads: what this thread last gave numba.set_num_threads
 
 
 def available_cores() -> int:
@@ -95,13 +104,15 @@ def _parallel(items: int) -> bool:
         # (GNU OpenMP aborts the child), so this process stays on the plain variants (same results).
         return False
     # numba's thread count is per calling thread (a ROS executor thread starts at the default).
-    if numba.get_num_threads() != _threads:
+    # Remembered per thread: asking numba costs ~10 us a call, ~0.4 ms of a 512-sample step.
+    if getattr(_thread_state, "threads", None) != _threads:
         numba.set_num_threads(_threads)
+        _thread_state.threads = _threads
     return True
 
 
 # -- footprint cost ----------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _footprint_one(s, states, padded, x0, y0, resolution, offsets, out):
     height = padded.shape[0] - 2
     width = padded.shape[1] - 2
@@ -126,14 +137,14 @@ def _footprint_one(s, states, padded, x0, y0, resolution, offsets, out):
     out[s] = best
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _footprint_serial(states, padded, x0, y0, resolution, offsets, out):
     for s in range(states.shape[0]):
         _footprint_one(s, states, padded, x0, y0, resolution, offsets, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _footprint_parallel(states, padded, x0, y0, resolution, offsets, out):
     for s in prange(states.shape[0]):
         _footprint_one(s, states, padded, x0, y0, resolution, offsets, out)
@@ -152,7 +163,7 @@ DET_CHUNK = 8
 
 
 # -- rollout -----------------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _rollout_one(b, state, controls, dt, wheelbase, out):
     x, y, th = state[0], state[1], state[2]
     out[b, 0, 0], out[b, 0, 1], out[b, 0, 2] = x, y, th
@@ -165,14 +176,14 @@ def _rollout_one(b, state, controls, dt, wheelbase, out):
         out[b, t + 1, 0], out[b, t + 1, 1], out[b, t + 1, 2] = x, y, th
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _rollout_serial(state, controls, dt, wheelbase, out):
     for b in range(controls.shape[0]):
         _rollout_one(b, state, controls, dt, wheelbase, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _rollout_parallel(state, controls, dt, wheelbase, out):
     for b in prange(controls.shape[0]):
         _rollout_one(b, state, controls, dt, wheelbase, out)
@@ -186,7 +197,7 @@ def rollout_flat(state, controls, dt, wheelbase, out):
 
 
 # -- covariance --------------------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
     xx, yy, tt, xy, xt, yt = qx, qy, qth, 0.0, 0.0, 0.0
     out[b, 0, 0], out[b, 0, 1], out[b, 0, 2] = xx, yy, tt
@@ -207,14 +218,14 @@ def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
         out[b, t + 1, 3], out[b, t + 1, 4], out[b, t + 1, 5] = xy, xt, yt
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _covariance_serial(states, controls, dt, qx, qy, qth, out):
     for b in range(controls.shape[0]):
         _covariance_one(b, states, controls, dt, qx, qy, qth, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _covariance_parallel(states, controls, dt, qx, qy, qth, out):
     for b in prange(controls.shape[0]):
         _covariance_one(b, states, controls, dt, qx, qy, qth, out)
@@ -229,14 +240,18 @@ def covariance_recursion(states, controls, dt, qx, qy, qth, out):
 
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
-def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out):
-    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item."""
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
+    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item.
+    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
     cands, steps = c_means.shape[1], c_means.shape[2]
     parts = means.shape[0]
     g = i // (cands * parts)
     m = (i // parts) % cands
     n = i % parts
+    if skip >= 0 and n == g + skip:
+        out[g, m, n] = np.nan
+        return
     two_pi = 2.0 * math.pi
     pi = math.pi
     total = 0.0
@@ -270,33 +285,35 @@ def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out):
     out[g, m, n] = total - 0.5 * math.log(det_product)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
-def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, out):
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in range(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out)
+        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
-def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, out):
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
+def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
     for i in prange(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, out)
+        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
     return out
 
 
-def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out):
+def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1):
     """log BC between every candidate (G, M) and every particle (N,), summed over steps.
 
     c_means (G, M, T1, 3), c_covs (G, M, T1, 6), c_logdet (G, M, T1); means (N, T1, 3),
     covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya.
+    ``skip`` >= 0 leaves out (NaN) the pairs n == g + skip: UGE's candidates of particle g + 1
+    against that particle itself, which its selection masks (1/N of the work).
     """
     # One pair is a whole horizon of 3x3 algebra: worth a thread from a few pairs on.
     pairs = c_means.shape[0] * c_means.shape[1] * means.shape[0]
     kernel = _pairs_parallel if _parallel(pairs * 16) else _pairs_serial
-    return kernel(c_means, c_covs, c_logdet, means, covs, logdet, out)
+    return kernel(c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def speed_bounds(pv, accel_dv, decel_dv):
     """Speeds reachable from pv in one span: |v| grows by at most accel_dv and shrinks by at most
     decel_dv (the speed changes of accel and decel over the span); crossing zero, the part down
@@ -315,7 +332,7 @@ def speed_bounds(pv, accel_dv, decel_dv):
 
 
 # -- actuator projection -----------------------------------------------------------------------
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out):
     horizon = controls.shape[1]
     pv = start[0]
@@ -337,14 +354,14 @@ def _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
         k += width
 
 
-@njit(cache=True, nogil=True, fastmath=False)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _project_serial(controls, start, hold, rates, step_rates, lower, upper, out):
     for b in range(controls.shape[0]):
         _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
     return out
 
 
-@njit(cache=True, nogil=True, fastmath=False, parallel=True)
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
 def _project_parallel(controls, start, hold, rates, step_rates, lower, upper, out):
     for b in prange(controls.shape[0]):
         _project_one(b, controls, start, hold, rates, step_rates, lower, upper, out)
@@ -355,6 +372,112 @@ def project_controls(controls, start, hold, rates, step_rates, lower, upper, out
     """First block held, rate limits from ``start``, range limits: see actuator.ActuatorModel.project."""
     kernel = _project_parallel if _parallel(controls.shape[0]) else _project_serial
     return kernel(controls, start, hold, rates, step_rates, lower, upper, out)
+
+
+# -- fused per-sample pipelines ----------------------------------------------------------------
+# The controllers' hot path is projection -> rollout (-> covariance -> determinant) of every
+# sample. One pass per sample instead of one kernel each: one thread launch instead of three,
+# the samples stay in cache, and the covariance reuses the rollout's sin / cos of the heading.
+# Every value is computed by the same expression, in the same order, as in the separate kernels
+# above (no fused multiply-add without fastmath), so the results are bit-identical to them
+# (test_speed_equivalence.py).
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _rollout_cov_one(b, state, controls, dt, wheelbase, qx, qy, qth, states, covs, dets):
+    """_rollout_one, _covariance_one and gaussian.log_det's determinant of sample b in one loop."""
+    x, y, th = state[0], state[1], state[2]
+    states[b, 0, 0], states[b, 0, 1], states[b, 0, 2] = x, y, th
+    xx, yy, tt, xy, xt, yt = qx, qy, qth, 0.0, 0.0, 0.0
+    covs[b, 0, 0], covs[b, 0, 1], covs[b, 0, 2] = xx, yy, tt
+    covs[b, 0, 3], covs[b, 0, 4], covs[b, 0, 5] = xy, xt, yt
+    dets[b, 0] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
+    for t in range(controls.shape[1]):
+        v = controls[b, t, 0]
+        vdt = v * dt
+        cos_th = math.cos(th)
+        sin_th = math.sin(th)
+        x += vdt * cos_th
+        y += vdt * sin_th
+        th += v * math.tan(controls[b, t, 1]) * (dt / wheelbase)
+        states[b, t + 1, 0], states[b, t + 1, 1], states[b, t + 1, 2] = x, y, th
+        a = -vdt * sin_th
+        c = vdt * cos_th
+        xx, yy, xy, xt, yt = (
+            xx + 2.0 * a * xt + a * a * tt + qx,
+            yy + 2.0 * c * yt + c * c * tt + qy,
+            xy + a * yt + c * xt + a * c * tt,
+            xt + a * tt,
+            yt + c * tt,
+        )
+        tt = tt + qth
+        covs[b, t + 1, 0], covs[b, t + 1, 1], covs[b, t + 1, 2] = xx, yy, tt
+        covs[b, t + 1, 3], covs[b, t + 1, 4], covs[b, t + 1, 5] = xy, xt, yt
+        dets[b, t + 1] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                  covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    if white.shape[0]:
+        # Perturbed: controls (G, T, 2) are the bases, sample b = controls[b // M] + white[b] * std
+        # (numpy's ``base + white * std``); projected in place (a step is read before it is written).
+        g = b // (white.shape[0] // controls.shape[0])
+        for t in range(white.shape[1]):
+            feasible[b, t, 0] = controls[g, t, 0] + white[b, t, 0] * std[0]
+            feasible[b, t, 1] = controls[g, t, 1] + white[b, t, 1] * std[1]
+        _project_one(b, feasible, start, hold, rates, step_rates, lower, upper, feasible)
+    elif project:
+        _project_one(b, controls, start, hold, rates, step_rates, lower, upper, feasible)
+    else:
+        for t in range(controls.shape[1]):
+            feasible[b, t, 0] = controls[b, t, 0]
+            feasible[b, t, 1] = controls[b, t, 1]
+    if covariance:
+        _rollout_cov_one(b, state, feasible, dt, wheelbase, qx, qy, qth, states, covs, dets)
+    else:
+        _rollout_one(b, state, feasible, dt, wheelbase, states)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pipeline_serial(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                     covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    for b in range(feasible.shape[0]):
+        _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                      covariance, qx, qy, qth, feasible, states, covs, dets, white, std)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
+def _pipeline_parallel(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                       covariance, qx, qy, qth, feasible, states, covs, dets, white, std):
+    for b in prange(feasible.shape[0]):
+        _pipeline_one(b, controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                      covariance, qx, qy, qth, feasible, states, covs, dets, white, std)
+
+
+# A sample of the pipeline is ~4x the work of a rollout: parallel from a quarter of the items.
+PIPELINE_WEIGHT = 4
+
+
+def sample_pipeline(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
+                    q, feasible, states, covs=None, dets=None, white=None, std=None):
+    """Per sample b of controls (B, T, 2): feasible[b] = its projection (``project``; else a copy),
+    states[b] (T+1, 3) its rollout from ``state`` and, when ``covs`` is given, covs[b] (T+1, 6)
+    its covariances with Q = diag(q) and dets[b] (T+1,) their determinants. Equal to
+    project_controls, rollout_flat, covariance_recursion and gaussian.log_det's determinant.
+    With ``white`` (B, T, 2) and ``std`` (2,), controls (G, T, 2) are G bases with B / G samples
+    each: sample b is controls[b // (B / G)] + white[b] * std, then projected."""
+    covariance = covs is not None
+    if not covariance:  # typed placeholders: the kernel does not touch them
+        covs = np.empty((0, 0, 6))
+        dets = np.empty((0, 0))
+    if white is None:
+        white, std = np.empty((0, 0, 2)), np.ones(2)
+    elif white.shape[0] % controls.shape[0] or white.shape[1:] != controls.shape[1:]:
+        raise ValueError(f"white noise {white.shape} does not split over the bases {controls.shape}")
+    kernel = _pipeline_parallel if _parallel(feasible.shape[0] * PIPELINE_WEIGHT) else _pipeline_serial
+    kernel(controls, bool(project), start, hold, rates, step_rates, lower, upper, state, float(dt),
+           float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets,
+           white, np.asarray(std, dtype=float))
+    return feasible, states, covs, dets
 
 
 # -- geodesic cost-to-go (one serial search: not parallel) ---------------------------------------

@@ -148,6 +148,7 @@ class Controller(ABC):
         self.model = model
         self.noise_std = np.asarray(config.noise_std, dtype=float)
         self.rng = np.random.default_rng(config.seed)
+        self._noise_ahead = None  # noise_ahead.NoiseAhead while a method draws ahead
         self.rollouts = 0
         # The command the vehicle executes now: every sequence starts from it (actuator.py).
         # The navigator sets it each cycle to the command it last published.
@@ -160,6 +161,7 @@ class Controller(ABC):
         """Start over from a nominal sequence (default: standing still), optionally reseeded."""
         if seed is not None:
             self.rng = np.random.default_rng(seed)
+            self._noise_ahead = None  # drawn from the old generator
         if nominal is None:
             nominal = np.zeros((self.config.horizon, 2))
         nominal = np.asarray(nominal, dtype=float)
@@ -226,15 +228,41 @@ class Controller(ABC):
         """Gaussian control perturbations (..., T, 2): i.i.d. per step with std ``noise_std``
         ("control"), or a random walk over the steps ending at that std ("rate")."""
         horizon = self.config.horizon
-        white = self.rng.standard_normal(shape + (horizon, 2))
+        white = self.white_noise(shape)
         if self.config.noise_space == "control":
             return white * self.noise_std
         return np.cumsum(white * (self.noise_std / math.sqrt(horizon)), axis=-2)
+
+    def white_noise(self, shape: tuple[int, ...]) -> np.ndarray:
+        """The standard normal draw (..., T, 2) behind ``noise``: from the generator, or the same
+        numbers from what a method drew ahead of it (noise_ahead.py)."""
+        full = shape + (self.config.horizon, 2)
+        ahead = self._noise_ahead
+        if ahead is not None:
+            if ahead.rng is self.rng:
+                return ahead.take(math.prod(full)).reshape(full)
+            self._noise_ahead = None  # the generator was replaced: what was drawn ahead is void
+        return self.rng.standard_normal(full)
+
+    def _own_noise(self) -> bool:
+        """``noise`` and ``white_noise`` are the base class's (not scripted on the instance by a test)."""
+        return (not {"noise", "white_noise"} & vars(self).keys() and type(self).noise is Controller.noise
+                and type(self).white_noise is Controller.white_noise)
 
     def rollout(self, state: np.ndarray, controls: np.ndarray) -> np.ndarray:
         """Counted rollout of (already clipped) controls (B, T, 2)."""
         self.rollouts += controls.shape[0]
         return self.model.rollout(state, controls)
+
+    def feasible_rollout(self, state: np.ndarray, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``feasible(controls)`` and its counted rollout: one pass per sample on the truck's model
+        (the same values), the two calls on any other MotionModel."""
+        fused = getattr(self.model, "feasible_rollout", None)
+        if fused is None:
+            feasible = self.feasible(controls)
+            return feasible, self.rollout(state, feasible)
+        self.rollouts += controls.shape[0]
+        return fused(state, controls, self.command_in_effect)
 
     def evaluate(self, states: np.ndarray, controls: np.ndarray, costmap: Costmap, goal: np.ndarray, *,
                  breakdown: bool = False) -> CostResult:
@@ -339,8 +367,7 @@ def mppi_update(
         noise = controller.noise((num_samples,))
     if cfg.include_nominal and nominal_cost is None:
         noise[0] = 0.0
-    samples = controller.feasible(mean + noise)
-    states = controller.rollout(state, samples)
+    samples, states = controller.feasible_rollout(state, mean + noise)
     rolled_costs = controller.evaluate(states, samples, costmap, goal).total
     costs = rolled_costs
     if cfg.include_nominal and nominal_cost is not None:

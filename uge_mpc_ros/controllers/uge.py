@@ -16,14 +16,17 @@ farthest (summed Euclidean distance of the positions) from the other particles' 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import kernels
 from ..costmap import Costmap
-from ..gaussian import hellinger_sq, pairwise_log_bhattacharyya
+from ..gaussian import hellinger_sq, log_det, pairwise_log_bhattacharyya
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
+from .noise_ahead import NoiseAhead
 from ..param_meta import param
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
@@ -39,6 +42,17 @@ SELECTIONS = ("hellinger", "random", "euclidean", "hellinger_sum")
 # "best_and_nominal" (when an explored particle is the cheapest, half of them around it and half
 # around the warm start, and the cheaper update wins; docs/algorithms-notes.md, "Loops").
 REFINES = ("best", "best_and_nominal")
+# Smaller noise draws are made on the calling thread: below ~0.2 ms of drawing, handing a draw to
+# the helper thread (queue, wake-up, the GIL) measured no gain (docs/performance.md).
+READ_AHEAD_MIN = 16384
+
+
+@functools.lru_cache(maxsize=16)
+def _other_particles(n: int) -> np.ndarray:
+    """(N-1, 1, N) mask: candidate of particle i+1 vs particle n != i+1 (read-only, cached)."""
+    mask = ~np.eye(n, dtype=bool)[1:][:, None, :]
+    mask.flags.writeable = False
+    return mask
 
 
 def overlap_score(log_bc: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -130,16 +144,19 @@ class UgeMpc(Controller):
         self._kept: np.ndarray | None = None  # (N-1, T, 2): last cycle's separated particles
 
     def select(self, c_means: np.ndarray, c_covs: np.ndarray, means: np.ndarray,
-               covs: np.ndarray) -> np.ndarray:
-        """Index (N-1,) of the candidate each particle i >= 2 keeps."""
+               covs: np.ndarray, c_logdet: np.ndarray | None = None,
+               logdet: np.ndarray | None = None) -> np.ndarray:
+        """Index (N-1,) of the candidate each particle i >= 2 keeps (``c_logdet`` / ``logdet``:
+        the covariances' log dets when the caller has them)."""
         cfg: UgeConfig = self.config
         n, m = means.shape[0], c_means.shape[1]
-        mask = ~np.eye(n, dtype=bool)[1:][:, None, :]  # candidate of particle i+1 vs n != i+1
+        mask = _other_particles(n)
         if cfg.selection == "random":
             return self._select_rng.integers(0, m, size=n - 1)
         if cfg.selection == "euclidean":
             return np.argmax(euclidean_score(c_means, means, mask), axis=-1)
-        log_bc = pairwise_log_bhattacharyya(c_means, c_covs, means, covs)  # (N-1, M, N)
+        # The masked pairs (a candidate against its own particle) are not computed (skip=1).
+        log_bc = pairwise_log_bhattacharyya(c_means, c_covs, means, covs, c_logdet, logdet, skip=1)  # (N-1, M, N)
         if cfg.selection == "hellinger_sum":
             score = np.where(mask, hellinger_sq(log_bc), 0.0).sum(axis=-1)
             tie_break = np.where(mask, -log_bc, 0.0).sum(axis=-1)
@@ -155,29 +172,75 @@ class UgeMpc(Controller):
         states = self.rollout(state, controls)
         return states, self.model.covariances(states, controls, self._q)
 
+    def _feasible_distributions(self, state: np.ndarray, controls: np.ndarray, project: bool = True
+                                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Counted: (feasible controls, means, covariances, log dets) of controls (B, T, 2), in one
+        pass per sample on the truck's model (the values of ``feasible``, ``distributions`` and
+        ``log_det``; any other MotionModel takes that path)."""
+        fused = getattr(self.model, "feasible_distributions", None)
+        if fused is None:
+            feasible = self.feasible(controls) if project else controls
+            means, covs = self.distributions(state, feasible)
+            return feasible, means, covs, log_det(covs)
+        self.rollouts += controls.shape[0]
+        return fused(state, controls, self._q, self.command_in_effect, project)
+
+    def _read_ahead(self, count: int) -> None:
+        """With kernel threads, the next draw of ``count`` variates (the next iteration's
+        candidates, or the MPPI samples after the last one) is made on a helper thread while this
+        one runs the kernels: the same numbers in the same order (noise_ahead.py), so the plans do
+        not change. One draw ahead at most: the helper's work is spread over the iterations."""
+        if kernels.get_threads() <= 1 or count < READ_AHEAD_MIN or not self._own_noise():
+            return
+        if self._noise_ahead is None or self._noise_ahead.rng is not self.rng:
+            self._noise_ahead = NoiseAhead(self.rng)
+        if self._noise_ahead.idle():
+            self._noise_ahead.schedule([count])
+
+    def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int, next_draw: int
+                                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``_feasible_distributions`` of the (G * M, T, 2) candidates ``bases[:, None] +
+        noise((G, m))``: on the truck's model with control-space noise the perturbation is
+        added inside the one pass (the same values as numpy's ``base + white * std``).
+        ``next_draw``: the size of the step's next noise draw, read ahead with threads."""
+        fused = getattr(self.model, "feasible_distributions", None)
+        if fused is None or self.config.noise_space != "control" or not self._own_noise():
+            raw = bases[:, None] + self.noise((bases.shape[0], m))
+            self._read_ahead(next_draw)
+            return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
+        white = self.white_noise((bases.shape[0], m))
+        self._read_ahead(next_draw)
+        self.rollouts += bases.shape[0] * m
+        return fused(state, bases, self._q, self.command_in_effect, True, white, self.noise_std)
+
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
         cfg: UgeConfig = self.config
-        n, m = cfg.num_particles, cfg.candidates
-        particles = np.empty((n, cfg.horizon, 2))
+        n, m, horizon = cfg.num_particles, cfg.candidates, cfg.horizon
+        particles = np.empty((n, horizon, 2))
         particles[0] = self.nominal
-        if cfg.persistent and self._kept is not None and self._kept.shape == (n - 1, cfg.horizon, 2):
+        if cfg.persistent and self._kept is not None and self._kept.shape == (n - 1, horizon, 2):
             particles[1:] = self.feasible(self._kept)
         else:
             particles[1:] = self.feasible(self.nominal + self.noise((n - 1,)))
-        means, covs = self.distributions(state, particles)
+        _, means, covs, logdet = self._feasible_distributions(state, particles, project=False)
         if not cfg.separation:
             return particles, means, covs
-        for _ in range(cfg.iterations):
-            cands = self.feasible(particles[1:, None] + self.noise((n - 1, m)))
-            c_means, c_covs = self.distributions(state, cands.reshape(-1, cfg.horizon, 2))
+        rows = np.arange(n - 1)
+        per_iteration, mppi = (n - 1) * m * horizon * 2, cfg.mppi_samples * horizon * 2
+        for k in range(cfg.iterations):
+            next_draw = per_iteration if k + 1 < cfg.iterations else mppi
+            cands, c_means, c_covs, c_logdet = self._candidate_distributions(state, particles[1:], m, next_draw)
+            cands = cands.reshape(n - 1, m, horizon, 2)
             c_means = c_means.reshape(n - 1, m, -1, 3)
             c_covs = c_covs.reshape(n - 1, m, -1, 6)
-            best = self.select(c_means, c_covs, means, covs)
-            rows = np.arange(n - 1)
+            c_logdet = c_logdet.reshape(n - 1, m, -1)
+            best = self.select(c_means, c_covs, means, covs, c_logdet, logdet)
+            # In place: these arrays are this call's own (the values of concatenating row 0 and the kept rows).
             particles[1:] = cands[rows, best]
-            means = np.concatenate([means[:1], c_means[rows, best]])
-            covs = np.concatenate([covs[:1], c_covs[rows, best]])
+            means[1:] = c_means[rows, best]
+            covs[1:] = c_covs[rows, best]
+            logdet[1:] = c_logdet[rows, best]  # log_det of the new covs
         return particles, means, covs
 
     def _iterate(self, state: np.ndarray, costmap: Costmap, goal: np.ndarray) -> dict:
