@@ -65,9 +65,11 @@ def test_the_e_stop_brakes_at_emergency_decel():
 
 
 def test_the_monitor_counts_the_braking_distance_not_only_the_reaction():
-    """At 4 m/s: 0.3 s of reaction covers 1.2 m and braking at 8 m/s^2 another 1.0 m. A wall
-    1.6 m ahead of the footprint is clear of the reaction alone, but not of the stop."""
-    for gap, expect_emergency in ((1.6, True), (2.6, False)):
+    """At 4 m/s: 0.3 s of reaction covers 1.2 m and braking at max_decel (4 m/s^2) another 2.0 m.
+    A wall 1.6 m ahead of the footprint is clear of the reaction alone, but not of the stop; one
+    2.6 m ahead is clear of a stop at emergency_decel (1.0 m of braking) but not of the braking the
+    truck is known to reach (issue 11: the monitor counts on max_decel); 3.6 m is clear."""
+    for gap, expect_emergency in ((1.6, True), (2.6, True), (3.6, False)):
         s = stage(safety_time=0.3, previous=(4.0, 0.0))
         out = s.shape(np.array([4.0, 0.0]), np.zeros(3), wall_map(FRONT + gap))
         assert out.emergency == expect_emergency, gap

@@ -84,8 +84,9 @@ def test_the_recovery_reverse_command_is_published_not_replaced_by_a_stop(monkey
 # -- command stage -------------------------------------------------------------------------------
 def test_the_collision_monitor_holds_the_command_for_the_whole_reaction_time():
     """stage_reaction_dt: at 2 m/s with safety_time 0.5 s the stopping path is 1.0 m held +
-    0.25 m braking at 8 m/s^2; the front circle (0.517 m ahead, r 0.283) then reaches 2.05 m:
-    a wall at 2.0 m triggers the monitor (half the reaction time, 1.55 m, would not)."""
+    0.5 m braking at max_decel (4 m/s^2, what the monitor counts on since issue 11); the front
+    circle (0.517 m ahead, r 0.283) then reaches 2.3 m: a wall at 2.0 m triggers the monitor
+    (half the reaction time, 1.8 m, would not)."""
     vehicle = VehicleConfig()
     stage = CommandStage(vehicle, 0.1, 0.05, safety_time=0.5)
     stage.reset(np.array([2.0, 0.0]))

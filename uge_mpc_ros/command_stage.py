@@ -7,12 +7,17 @@ In the role of Nav2's velocity_smoother and collision_monitor, ROS-free:
   goal reached, stale input, no solution, a parameter change, a method switch). An ordinary stop
   decelerates at ``max_decel``;
 - the collision monitor (``safety_time`` > 0): the command, held for ``safety_time`` (the
-  reaction time) and then braked at ``emergency_decel`` to a stop with the steering held, must
-  keep the footprint off the mapped obstacles; if not, the vehicle brakes at ``emergency_decel``;
+  reaction time) and then braked at ``max_decel`` to a stop with the steering held, must keep
+  the footprint off the mapped obstacles; if not, the vehicle brakes at ``emergency_decel``;
 - the e-stop: while latched, the same emergency braking, to zero.
 
-``emergency_decel`` is used by the monitor and the e-stop only. Every command out of
-:meth:`CommandStage.shape` is finite and within the range limits.
+The monitor commands ``emergency_decel`` but counts only on ``max_decel``: that is what the
+vehicle is known to brake at (the ESC without wheel slip; the simulated plant brakes no harder,
+and lags 0.2 s besides). Predicting the stop at ``emergency_decel`` let a 4 m/s truck run 0.31 m
+past the stop it had checked; a truck driven at the cup's arm tip of mpc_1 with the demo's
+timing hit it after the monitor fired 6-10 times, as the demo's seed 0 did (issue 11;
+``test_collision_monitor.py``). ``emergency_decel`` is used by the monitor and the e-stop only.
+Every command out of :meth:`CommandStage.shape` is finite and within the range limits.
 """
 
 from __future__ import annotations
@@ -77,18 +82,23 @@ class CommandStage:
         return ShapedCommand(command, accel, self.vehicle.max_steer_rate, emergency, reason)
 
     def stopping_path_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap) -> bool:
-        """Would ``command``, held for ``safety_time`` and then braked at ``emergency_decel``
-        with the steering held, put the footprint on a mapped obstacle?"""
+        """Would ``command``, held for ``safety_time`` and then braked at ``max_decel`` with the
+        steering held, put the footprint on a mapped obstacle?"""
+        return bool(costmap.collides(self.stopping_path(pose, command)).any())
+
+    def stopping_path(self, pose: np.ndarray, command: np.ndarray) -> np.ndarray:
+        """The states (N, 3) the monitor checks for ``command`` from ``pose``: held for
+        ``safety_time``, then braked at ``max_decel`` (not ``emergency_decel``: the module
+        docstring says why) to a stop, the steering held."""
         dt = 0.5 * self.model_dt  # finer than the controller: the footprint must not skip a wall
         speed = float(command[0])
         reaction = max(1, math.ceil(self.safety_time / dt))
-        decel = self.vehicle.emergency_decel if self.vehicle.actuator_limits else math.inf
+        decel = self.vehicle.max_decel if self.vehicle.actuator_limits else math.inf
         braking = 0 if not math.isfinite(decel) else math.ceil(abs(speed) / (decel * dt))
         speeds = np.concatenate([np.full(reaction, speed),
                                  np.sign(speed) * np.maximum(abs(speed) - decel * dt * np.arange(1, braking + 1), 0.0)])
         controls = np.column_stack([speeds, np.full(speeds.size, command[1])])
-        states = BicycleModel(self.vehicle, dt).rollout(np.asarray(pose, float), controls[None])[0, 1:]
-        return bool(costmap.collides(states).any())
+        return BicycleModel(self.vehicle, dt).rollout(np.asarray(pose, float), controls[None])[0, 1:]
 
     def _acceleration_limit(self, command: np.ndarray, emergency: bool) -> float:
         if emergency:
