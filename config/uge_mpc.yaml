@@ -18,9 +18,10 @@
     latency_compensation: true
     lidar_offset: 0.25       # m, LiDAR ahead of the rear axle
     # Collision monitor (not part of the paper's method; 0 turns it off): if the command, held
-    # for 0.3 s (the reaction time) and then braked at vehicle.emergency_decel, would put the
+    # for 0.3 s (the reaction time) and then braked at vehicle.max_decel, would put the
     # footprint on a mapped obstacle, the truck brakes at emergency_decel (from 4 m/s: 1.2 m of
-    # reaction + 1.0 m of braking looked ahead).
+    # reaction + 2.0 m of braking looked ahead). It counts on max_decel, not emergency_decel:
+    # the truck is only known to brake at that (issue 11, command_stage.py).
     safety_time: 0.3         # s
     goal_approach: true      # arrive slow enough to stop at the goal at max_decel
     uge:

@@ -2,11 +2,13 @@
 """The demo's N-run check (issue 11): `uge-mpc demo` once per seed, then arrivals with a 95 %
 Wilson interval, arrival times and paths, as markdown and JSON.
 
-    .venv/bin/python tools/demo_runs.py --seeds 0-9 --out out/demo_runs [--resume] [-- demo args]
+    .venv/bin/python tools/demo_runs.py --seeds 0-9 --out out/demo_runs [--bags] [--resume] [-- demo args]
 
 Each run is the real demo (fake LiDAR + controller nodes over DDS, shared memory only), without a
-bag. With --resume a seed whose summary.json exists is not run again (the settings are the same
-command line: the tool refuses a folder written with other demo arguments).
+bag unless --bags (then OUT/seed_N/bag, for `uge-mpc replay` of a failure cycle by cycle). Per
+run: outcome, times, path, collision-monitor stops and the ground-truth minimum clearance (the
+fake LiDAR node's referee). With --resume a seed whose summary.json exists is not run again (the
+settings are the same command line: the tool refuses a folder written with other demo arguments).
 """
 
 from __future__ import annotations
@@ -38,6 +40,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", default="0-9", help="e.g. 0-9 or 0,3,5")
     ap.add_argument("--out", type=Path, default=Path("out/demo_runs"))
     ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--bags", action="store_true", help="record a bag per run (OUT/seed_N/bag)")
     ap.add_argument("demo_args", nargs="*", help="after --: passed to uge-mpc demo")
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -54,7 +57,8 @@ def main(argv: list[str] | None = None) -> int:
         run_dir = args.out / f"seed_{seed}"
         summary_file = run_dir / "summary.json"
         if not (args.resume and summary_file.exists()):
-            cmd = [str(exe), "demo", "--seed", str(seed), "--out", str(run_dir), "--no-bag", "--quiet", *args.demo_args]
+            bag = [] if args.bags else ["--no-bag"]
+            cmd = [str(exe), "demo", "--seed", str(seed), "--out", str(run_dir), *bag, "--quiet", *args.demo_args]
             proc = subprocess.run(cmd, env=os.environ.copy(), capture_output=True, text=True)
             if not summary_file.exists():
                 print(f"seed {seed}: demo exited {proc.returncode} without a summary:\n{proc.stderr[-2000:]}",
@@ -64,7 +68,9 @@ def main(argv: list[str] | None = None) -> int:
         row = {"seed": seed, "outcome": s["outcome"], "arrival_s": s.get("arrival_time_s"),
                "path_m": s["status"].get("travelled_m"), "loops": s.get("loops"),
                "spl": s.get("spl"), "median_ms": s["timing"]["median_ms"],
-               "late_cycles": s["timing"]["late_cycles"], "exit_codes": s["exit_codes"]}
+               "late_cycles": s["timing"]["late_cycles"], "monitor_stops": s["timing"].get("safety_stops"),
+               "min_clearance_m": s["status"].get("min_clearance_m"), "bag": s.get("bag"),
+               "exit_codes": s["exit_codes"]}
         rows.append(row)
         print(json.dumps(row), flush=True)
     arrived = [r for r in rows if r["outcome"] == "arrived"]
@@ -75,6 +81,8 @@ def main(argv: list[str] | None = None) -> int:
         "arrival_s_max": max(r["arrival_s"] for r in arrived) if arrived else None,
         "path_m_median": statistics.median(r["path_m"] for r in arrived) if arrived else None,
         "failures": {r["seed"]: r["outcome"] for r in rows if r["outcome"] != "arrived"},
+        "monitor_stops_total": sum(r["monitor_stops"] or 0 for r in rows),
+        "min_clearance_m": min((r["min_clearance_m"] for r in rows if r["min_clearance_m"] is not None), default=None),
         "rows": rows,
     }
     (args.out / "report.json").write_text(json.dumps(report, indent=1))

@@ -70,8 +70,8 @@ class NavigatorConfig:
     lidar_upside_down: bool = field(default=False, metadata=param(
         "LiDAR mounted upside down (mirrored beams); used only while TF gives no valid base -> laser"))
     # Collision monitor (command_stage.py): the command, held this long (the reaction time) and
-    # then braked at vehicle.emergency_decel, must keep the footprint off the mapped obstacles,
-    # else the vehicle brakes at emergency_decel. 0 = off.
+    # then braked at vehicle.max_decel (what the truck is known to reach), must keep the footprint
+    # off the mapped obstacles, else the vehicle brakes at emergency_decel. 0 = off.
     safety_time: float = field(default=0.0, metadata=param(
         "collision monitor: brake at emergency_decel if the command held this long (s), then braked to a stop, "
         "hits a mapped obstacle; 0 = off", unit="s", range=(0.0, 5.0)))
