@@ -158,3 +158,33 @@ def test_a_truck_driven_blindly_at_the_arm_tip_is_stopped_by_the_monitor(speed, 
     outcome, fired, clearance = drive_like_the_demo(world, start, (speed, steer), phase_ms, delay_ms)
     assert outcome == "stopped", (outcome, fired)
     assert fired > 0 and clearance > 0.0
+
+
+def approach_to_the_arm_tip(world: World, heading: float) -> tuple[np.ndarray, np.ndarray]:
+    """Free poses (N, 3) 2 cm apart toward the arm tip at ``heading``, from as far as 8 m (or the
+    world's border) to the last before contact, and the first pose whose exact footprint touches it."""
+    direction = np.array([math.cos(heading), math.sin(heading)])
+    distances = np.arange(0.0, 8.0, 0.02)  # from the tip outwards
+    poses = np.array([[*(ARM_TIP - d * direction), heading] for d in distances])
+    hits = world.footprint_collides(poses, VEHICLE)
+    near = int(np.argmin(hits))  # the first free pose from the tip
+    far = near + int(np.argmax(np.append(hits[near:], True)))  # the first touching something else
+    return poses[near:far][::-1], poses[near - 1]
+
+
+@pytest.mark.parametrize("heading_deg", [15, 45, 75])
+def test_the_arm_tip_is_in_the_local_map_from_the_first_scan_and_stays_there(heading_deg):
+    """Ruled out for issue 11: a tip missed by the 1 deg LiDAR or eroded by grazing rays. One scan
+    from 4-8 m (beams 7-14 cm apart there) already maps the tip so that the first pose touching
+    it is a costmap collision, and so it stays through the scans of the whole approach."""
+    from uge_mpc_ros.local_map import RollingCostmap
+
+    world = World.load(resolve_world_path("mpc_1"))
+    approach, contact = approach_to_the_arm_tip(world, math.radians(heading_deg))
+    assert np.hypot(*(approach[0, :2] - contact[:2])) > 4.0
+    lidar, rng = LidarConfig(), np.random.default_rng(0)
+    local = RollingCostmap()
+    for k, pose in enumerate(approach[::10]):  # 20 cm between scans
+        local.update(pose, simulate_scan(world, pose, lidar, rng), lidar.angle_min, lidar.angle_increment,
+                     lidar.range_min, lidar.range_max, lidar.mount)
+        assert local.costmap().collides(contact), (k, pose)
