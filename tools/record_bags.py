@@ -25,8 +25,10 @@ BAGS = {  # name: (world, storage, time limit s, controller overrides, fake LiDA
     "mpc_3_uge_noisy_sqlite3": ("mpc_3", "sqlite3", 30.0, {},
                                 {"lidar.noise_std": 0.02, "lidar.dropout_prob": 0.02, "seed": 3},
                                 "the first 30 s of UGE-MPC in mpc_3 with 2 cm range noise and 2 % dropouts (sqlite3)"),
-    "mpc_1_mppi_10s": ("mpc_1", "mcap", 10.0, {"method": "mppi"}, {},
-                       "MPPI in mpc_1, at most 10 s"),
+    # 15 s since issue 11 (the collision monitor's longer look-ahead: 0.26 m short of the goal at
+    # 10 s, so the bag ended on a shutdown zero at 2 m/s); the name keeps the first limit.
+    "mpc_1_mppi_10s": ("mpc_1", "mcap", 15.0, {"method": "mppi"}, {},
+                       "MPPI in mpc_1, at most 15 s"),
 }
 
 
