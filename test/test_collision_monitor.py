@@ -78,7 +78,7 @@ class Blind(Controller):
         self.nominal = np.tile(self.command, (self.config.horizon, 1))
         return {}
 
-    def evaluate(self, states, controls, costmap, goal):
+    def evaluate(self, states, controls, costmap, goal, *, breakdown=False):
         none = np.zeros(states.shape[0], dtype=bool)
         return CostResult(np.zeros(states.shape[0]), none, none, np.full(states.shape[0], states.shape[1] - 1),
                           np.zeros(states.shape[0]))
