@@ -15,6 +15,8 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
     .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
     .venv/bin/python tools/mutation_blind.py --all --tests test/test_pinned_blind.py   # "after"
+    .venv/bin/python tools/mutation_blind.py --all --resume --ignore test/test_pinned_blind.py
+        # the reserve against the suite without the tests written after the list was seen
 """
 
 from __future__ import annotations
@@ -118,9 +120,12 @@ def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
 
 
 def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
-            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None) -> dict:
+            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None,
+            ignore: list[str] | None = None) -> dict:
     name = mutant.id if mutant else "baseline"
     record: dict = {"id": name}
+    if ignore:
+        record["ignored_tests"] = list(ignore)
     if mutant:
         record.update(file=mutant.file, old=mutant.old, new=mutant.new, why=mutant.why)
     with tempfile.TemporaryDirectory(prefix=f"mut_{name}_") as tmp:
@@ -133,7 +138,9 @@ def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previ
         if previous is not None and previous.get("non_dds_rc") == 0 and previous.get("old") == record.get("old"):
             record.update({k: previous[k] for k in ("non_dds_rc", "non_dds_s") if k in previous})  # --dds-only
         else:
-            targets = list(tests) if tests else related_first(copy, mutant) + NON_DDS
+            skip = {str(Path(f)) for f in ignore or ()}
+            targets = list(tests) if tests else ([f for f in related_first(copy, mutant) if f not in skip]
+                                                 + NON_DDS + [f"--ignore={f}" for f in sorted(skip)])
             rc, out, secs = run_pytest(python, copy, targets, timeout)
             record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
             if rc != 0:
@@ -223,6 +230,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
     parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
+    parser.add_argument("--ignore", nargs="*", default=[],
+                        help="non-DDS stage without these test files (recorded per mutant as ignored_tests)")
     args = parser.parse_args(argv)
 
     chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
@@ -263,7 +272,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             record = run_one(args.python, m, not args.no_dds, args.timeout,
                              recorded.get(m.id) if args.dds_only else None,
-                             recorded.get("baseline", {}).get("dds_failures"))
+                             recorded.get("baseline", {}).get("dds_failures"), ignore=args.ignore)
             save(data, record)
         secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
         print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
