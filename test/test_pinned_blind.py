@@ -292,3 +292,52 @@ def test_svmpc_kernel_term_pushes_two_close_particles_apart():
     svmpc.optimise(np.zeros(3), costmap, np.array([50.0, 0.0]))
     gap = svmpc.particles[1, 10, 1] - svmpc.particles[0, 10, 1]
     assert gap > 0.2
+
+
+# -- reserve mutants run against the suite in session 5 --------------------------------------------
+def test_the_clearance_is_measured_from_the_cell_of_each_footprint_circle():
+    """nav_clearance_padding: the truck at the origin, facing +x, res 0.05 m. Front circle
+    (0.517 m ahead) in the cell centred at x = 0.525; wall from x = 2.0: 1.475 m to its edge.
+    Rear circle (0.017 m behind) in the cell centred at -0.025; wall up to x = -1.9: 1.875 m."""
+    from uge_mpc_ros.navigator import clearance
+
+    vehicle = VehicleConfig()
+    radius = CircleFootprint.covering(vehicle).radius
+    assert clearance(wall_costmap(vehicle, 2.0), np.zeros(3)) == pytest.approx(1.475 - radius, abs=1e-9)
+    assert clearance(wall_costmap(vehicle, -2.0), np.zeros(3)) == pytest.approx(1.875 - radius, abs=1e-9)
+
+
+def test_the_reported_acceleration_limit_when_reversing():
+    """stage_accel_sign: speeding up backwards is accelerating (max_accel 3), slowing down
+    backwards is braking (max_decel 4); -1.0 -> -1.3 and -1.3 -> -0.9 m/s in one 0.1 s period."""
+    vehicle = VehicleConfig(v_min=-2.0, allow_reverse=True)
+    stage = CommandStage(vehicle, 0.1, 0.05)
+    stage.reset(np.array([-1.0, 0.0]))
+    faster = stage.shape(np.array([-2.0, 0.0]))
+    assert faster.command[0] == pytest.approx(-1.0 - vehicle.max_accel * 0.1)
+    assert faster.acceleration == vehicle.max_accel
+    slower = stage.shape(np.array([0.0, 0.0]))
+    assert slower.command[0] == pytest.approx(-1.3 + vehicle.max_decel * 0.1)
+    assert slower.acceleration == vehicle.max_decel
+
+
+def test_the_odometry_turn_limit_is_the_trucks_yaw_rate():
+    """nav_track_yaw_rate_units: v_max tan(max_steer) / L = 4 x 0.577 / 0.5 = 4.62 rad/s, so a
+    0.6 rad turn in 0.1 s (0.46 + 0.35 rad margin = 0.81) is driving, 0.9 rad is a jump."""
+    vehicle = VehicleConfig()
+    track = NavigatorSettings().track
+    assert track.yaw_rate_max == pytest.approx(vehicle.v_max * math.tan(vehicle.max_steer) / vehicle.wheelbase)
+    tracker = OdometryTracker(track)
+    assert tracker.accept(T0, np.zeros(3)).refused is None
+    assert tracker.accept(T0 + 100 * MS, np.array([0.0, 0.0, 0.6])).refused is None
+    assert tracker.accept(T0 + 200 * MS, np.array([0.0, 0.0, 1.5])).refused is not None
+
+
+def test_a_goal_heading_across_plus_minus_pi_is_the_same_goal():
+    """nav_same_goal_nowrap: 179 deg and -179 deg are 2 deg apart (< goal_yaw_tolerance 5 deg)."""
+    nav = Navigator()
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(179.0))
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(-179.0))
+    assert nav.goal_yaw == pytest.approx(math.radians(179.0))
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(-170.0))  # 11 deg: a turned goal
+    assert nav.goal_yaw == pytest.approx(math.radians(-170.0))
