@@ -341,3 +341,45 @@ def test_a_goal_heading_across_plus_minus_pi_is_the_same_goal():
     assert nav.goal_yaw == pytest.approx(math.radians(179.0))
     nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(-170.0))  # 11 deg: a turned goal
     assert nav.goal_yaw == pytest.approx(math.radians(-170.0))
+
+
+def test_the_wider_sampling_ends_when_progress_resumes():
+    """prog_noise_latched: explore_gain applies while stalled only; the geodesic switch (not
+    the noise) is what stays on until the goal changes."""
+    checker = ProgressChecker(ProgressConfig(time_allowance=1.0, explore_gain=2.0, switch_to_geodesic=True))
+    checker.update(T0, 5.0)
+    assert checker.update(T0 + 1500 * MS, 5.0)
+    assert checker.noise_scale == 2.0
+    assert not checker.update(T0 + 1600 * MS, 4.0)  # 1 m closer: progress
+    assert checker.noise_scale == 1.0
+    assert checker.use_geodesic
+
+
+def test_rate_space_noise_is_a_random_walk_ending_at_the_configured_std():
+    """base_rate_noise_scale: "a random walk over the steps whose std reaches noise_std at the
+    end of the horizon": step k (0-based) has std noise_std sqrt((k + 1) / T)."""
+    from uge_mpc_ros.controllers import make_controller
+
+    controller = make_controller("mppi", VehicleConfig(), CostConfig(), horizon=16, noise_space="rate", seed=5)
+    noise = controller.noise((20000,))  # (20000, 16, 2)
+    std = noise.std(axis=0)
+    expected = np.outer(np.sqrt(np.arange(1, 17) / 16), controller.noise_std)
+    np.testing.assert_allclose(std, expected, rtol=0.04)
+
+
+def test_the_range_covering_components_span_the_speeds_above_the_lowest_up_to_v_max():
+    """mog_range_standstill: 8 components = 2 speeds x 4 steering angles; speeds v_max / 2 and
+    v_max (never standstill), steering from -30 to +30 deg; component 0 is the nominal."""
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.controllers.mog_mppi import cover_range
+
+    vehicle = VehicleConfig(actuator_limits=False)
+    controller = make_controller("mog_mppi", vehicle, CostConfig(), horizon=5)
+    nominal = np.tile([1.0, 0.05], (5, 1))
+    out = cover_range(controller, nominal, 9)
+    np.testing.assert_array_equal(out[0], nominal)
+    assert np.all(out[1:] == out[1:, :1])  # each a constant control
+    first = out[1:, 0]
+    assert sorted(set(first[:, 0].tolist())) == [2.0, 4.0]
+    s = vehicle.max_steer
+    np.testing.assert_allclose(np.unique(first[:, 1]), [-s, -s / 3, s / 3, s], atol=1e-12)
