@@ -383,3 +383,16 @@ def test_the_range_covering_components_span_the_speeds_above_the_lowest_up_to_v_
     assert sorted(set(first[:, 0].tolist())) == [2.0, 4.0]
     s = vehicle.max_steer
     np.testing.assert_allclose(np.unique(first[:, 1]), [-s, -s / 3, s / 3, s], atol=1e-12)
+
+
+def test_odometry_re_sent_with_the_same_stamp_replaces_the_pose():
+    """odom_equal_stamp_refused: only an older stamp is out of order; the newer message with
+    an equal stamp wins (PoseHistory keeps one pose per stamp)."""
+    tracker = OdometryTracker(TrackConfig())
+    assert tracker.accept(T0, np.zeros(3)).refused is None
+    assert tracker.accept(T0 + 10 * MS, np.array([0.01, 0.0, 0.0])).refused is None
+    assert tracker.accept(T0 + 10 * MS, np.array([0.02, 0.0, 0.0])).refused is None
+    stamp, pose = tracker.newest
+    assert stamp == T0 + 10 * MS
+    np.testing.assert_array_equal(pose, [0.02, 0.0, 0.0])
+    assert tracker.accept(T0 + 9 * MS, np.array([0.02, 0.0, 0.0])).refused is not None
