@@ -396,3 +396,25 @@ def test_odometry_re_sent_with_the_same_stamp_replaces_the_pose():
     assert stamp == T0 + 10 * MS
     np.testing.assert_array_equal(pose, [0.02, 0.0, 0.0])
     assert tracker.accept(T0 + 9 * MS, np.array([0.02, 0.0, 0.0])).refused is not None
+
+
+@pytest.mark.parametrize("degrees", [31.0, -58.0, 137.0])
+def test_a_no_return_ray_clears_every_cell_it_crosses_by_more_than_half_a_cell(degrees):
+    """lm_ray_step: the chord of the ray through each 0.1 m cell, measured by sampling the ray
+    every 0.1 mm, decides: a cell crossed over more than half a cell is cleared (-0.4), a cell
+    the ray does not cross is untouched."""
+    from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+
+    config, angle = LocalMapConfig(), math.radians(degrees)
+    rc = RollingCostmap(config)
+    origin = np.array([0.013, 0.027])
+    rc.update(np.array([*origin, 0.0]), np.array([np.inf]), angle, 0.01, 0.1, 3.0)
+    s = np.arange(0.0, 3.0, 1e-4)
+    col = np.floor((origin[0] + np.cos(angle) * s) / config.resolution).astype(int) - rc.origin_cell[0]
+    row = np.floor((origin[1] + np.sin(angle) * s) / config.resolution).astype(int) - rc.origin_cell[1]
+    chord = np.zeros(rc.log_odds.shape)
+    np.add.at(chord, (row, col), 1e-4)
+    crossed = chord > 0.5 * config.resolution + 1e-3
+    assert crossed.sum() > 20
+    np.testing.assert_allclose(rc.log_odds[crossed], config.miss_log_odds, rtol=1e-6)
+    assert np.all(rc.log_odds[chord == 0] == 0.0)
