@@ -230,11 +230,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
     parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
+    parser.add_argument("--in-order", action="store_true",
+                        help="run --only's mutants in the order given (default: round robin over the files)")
     parser.add_argument("--ignore", nargs="*", default=[],
                         help="non-DDS stage without these test files (recorded per mutant as ignored_tests)")
     args = parser.parse_args(argv)
 
     chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
+    if args.in_order and args.only:
+        chosen.sort(key=lambda m: args.only.index(m.id))
     unknown = set(args.only or ()) - {m.id for m in MUTANTS}
     if unknown:
         parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
@@ -284,7 +288,8 @@ def main(argv: list[str] | None = None) -> int:
     for m in chosen:
         rank[m.file] = rank.get(m.file, -1) + 1
         order.append((rank[m.file], m))
-    chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
+    if not (args.in_order and args.only):
+        chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         list(pool.map(job, chosen))
     print(json.dumps(data["summary"]))
