@@ -15,6 +15,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
     .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
     .venv/bin/python tools/mutation_blind.py --all --tests test/test_pinned_blind.py   # "after"
+    .venv/bin/python tools/mutation_blind.py --totals        # counts over both into the json
     .venv/bin/python tools/mutation_blind.py --all --resume --ignore test/test_pinned_blind.py
         # the reserve against the suite without the tests written after the list was seen
 """
@@ -187,6 +188,27 @@ def load() -> dict:
     return {"mutants": []}
 
 
+# Mutants judged equivalent (no input tells them from the code): id -> why. None so far.
+EQUIVALENT: dict[str, str] = {}
+
+
+def totals(data: dict) -> dict:
+    """Over the whole list: applied, killed by the whole suite ("before", either stage), killed
+    after (before, or by the 'after' tests), equivalent, and the ids of the rest."""
+    rows = data_rows(data)
+    after = data.get("after", {}).get("mutants", {})
+    ids = [m.id for m in MUTANTS]
+    ran = [i for i in ids if i in rows and rows[i].get("status") != "does not apply"]
+    before = [i for i in ran if rows[i]["status"] == "killed"]
+    killed_after = [i for i in ids if i in before or after.get(i, {}).get("status") == "killed"]
+    return {"mutants": len(ids), "applied_and_run": len(ran), "killed_before": len(before),
+            "killed_before_only_by_dds": [i for i in before if rows[i].get("stage") == "dds"],
+            "killed_after": len(killed_after), "equivalent": sorted(EQUIVALENT),
+            "survived_before": [i for i in ran if i not in before],
+            "not_run_before": [i for i in ids if i not in rows],
+            "not_killed_after": [i for i in ids if i not in killed_after and i not in EQUIVALENT]}
+
+
 def save_after(data: dict, record: dict, tests: list[str]) -> None:
     """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
     with _lock:
@@ -230,6 +252,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
     parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
+    parser.add_argument("--totals", action="store_true",
+                        help="only: write the totals over the whole list into the json (after the runs)")
     parser.add_argument("--in-order", action="store_true",
                         help="run --only's mutants in the order given (default: round robin over the files)")
     parser.add_argument("--ignore", nargs="*", default=[],
@@ -244,6 +268,12 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
     if len({m.id for m in MUTANTS}) != len(MUTANTS):
         parser.error("duplicate mutant ids in tools/mutants_blind.py")
+    if args.totals:
+        data = load()
+        data["totals"] = totals(data)
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+        print(json.dumps(data["totals"], indent=1))
+        return 0
     if args.check:
         bad = 0
         for m in chosen:
