@@ -418,3 +418,18 @@ def test_a_no_return_ray_clears_every_cell_it_crosses_by_more_than_half_a_cell(d
     assert crossed.sum() > 20
     np.testing.assert_allclose(rc.log_odds[crossed], config.miss_log_odds, rtol=1e-6)
     assert np.all(rc.log_odds[chord == 0] == 0.0)
+
+
+def test_a_return_that_brings_a_cell_exactly_to_the_threshold_does_not_mark_it():
+    """lm_occupied_ge through fusion: with hit_log_odds configured equal to occupied_log_odds
+    (0.5, a legal setting), one return leaves the cell at exactly the threshold (0.5 is exact
+    in float32): not an obstacle ("above this evidence"); a second return marks it."""
+    from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+
+    rc = RollingCostmap(LocalMapConfig(hit_log_odds=0.5, occupied_log_odds=0.5))
+    ranges = np.array([2.0])  # one beam, straight ahead: its return is the only hit
+    rc.update(np.array([0.05, 0.05, 0.0]), ranges, 0.0, 0.01, 0.1, 10.0)
+    assert rc.log_odds.max() == 0.5
+    assert not rc.occupied.any()
+    rc.update(np.array([0.05, 0.05, 0.0]), ranges, 0.0, 0.01, 0.1, 10.0)
+    assert rc.occupied.sum() == 1
