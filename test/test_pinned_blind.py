@@ -1,8 +1,9 @@
 """Behaviour pinned by the blind mutation check (tools/mutants_blind.py, issue 15).
 
-Each test names the mutant(s) it kills: the survivors of the whole suite (ctg_wall_gap,
-rec_restart_clock, svmpc_repulsion_sign, ...), mutants held in reserve (not run against the
-suite for time), and one whose only kill was a wall-clock-dependent test (stage_reaction_dt).
+Each test names the mutant(s) it kills: the survivors of the whole suite in phase 1 (ctg_wall_gap,
+rec_restart_clock, svmpc_repulsion_sign, ...) and among the 28 reserve mutants run in session 5
+without this file (lm_occupied_ge, lm_ray_step, nav_clearance_padding, stage_accel_sign, ...; see
+test/README.md), and one whose only kill was a wall-clock-dependent test (stage_reaction_dt).
 Each fails with its single-line bug planted and passes on the code as it is
 (``tools/mutation_blind.py --all --tests test/test_pinned_blind.py``). The expected numbers are
 hand-computed from the documented behaviour, not recorded from the code.
