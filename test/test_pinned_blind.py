@@ -1,8 +1,9 @@
 """Behaviour pinned by the blind mutation check (tools/mutants_blind.py, issue 15).
 
-Each test names the mutant(s) it kills: the survivors of the whole suite (ctg_wall_gap,
-rec_restart_clock, svmpc_repulsion_sign, ...), mutants held in reserve (not run against the
-suite for time), and one whose only kill was a wall-clock-dependent test (stage_reaction_dt).
+Each test names the mutant(s) it kills: the survivors of the whole suite in phase 1 (ctg_wall_gap,
+rec_restart_clock, svmpc_repulsion_sign, ...) and among the 28 reserve mutants run in session 5
+without this file (lm_occupied_ge, lm_ray_step, nav_clearance_padding, stage_accel_sign, ...; see
+test/README.md), and one whose only kill was a wall-clock-dependent test (stage_reaction_dt).
 Each fails with its single-line bug planted and passes on the code as it is
 (``tools/mutation_blind.py --all --tests test/test_pinned_blind.py``). The expected numbers are
 hand-computed from the documented behaviour, not recorded from the code.
@@ -293,3 +294,144 @@ def test_svmpc_kernel_term_pushes_two_close_particles_apart():
     svmpc.optimise(np.zeros(3), costmap, np.array([50.0, 0.0]))
     gap = svmpc.particles[1, 10, 1] - svmpc.particles[0, 10, 1]
     assert gap > 0.2
+
+
+# -- reserve mutants run against the suite in session 5 --------------------------------------------
+def test_the_clearance_is_measured_from_the_cell_of_each_footprint_circle():
+    """nav_clearance_padding: the truck at the origin, facing +x, res 0.05 m. Front circle
+    (0.517 m ahead) in the cell centred at x = 0.525; wall from x = 2.0: 1.475 m to its edge.
+    Rear circle (0.017 m behind) in the cell centred at -0.025; wall up to x = -1.9: 1.875 m."""
+    from uge_mpc_ros.navigator import clearance
+
+    vehicle = VehicleConfig()
+    radius = CircleFootprint.covering(vehicle).radius
+    assert clearance(wall_costmap(vehicle, 2.0), np.zeros(3)) == pytest.approx(1.475 - radius, abs=1e-9)
+    assert clearance(wall_costmap(vehicle, -2.0), np.zeros(3)) == pytest.approx(1.875 - radius, abs=1e-9)
+
+
+def test_the_reported_acceleration_limit_when_reversing():
+    """stage_accel_sign: speeding up backwards is accelerating (max_accel 3), slowing down
+    backwards is braking (max_decel 4); -1.0 -> -1.3 and -1.3 -> -0.9 m/s in one 0.1 s period."""
+    vehicle = VehicleConfig(v_min=-2.0, allow_reverse=True)
+    stage = CommandStage(vehicle, 0.1, 0.05)
+    stage.reset(np.array([-1.0, 0.0]))
+    faster = stage.shape(np.array([-2.0, 0.0]))
+    assert faster.command[0] == pytest.approx(-1.0 - vehicle.max_accel * 0.1)
+    assert faster.acceleration == vehicle.max_accel
+    slower = stage.shape(np.array([0.0, 0.0]))
+    assert slower.command[0] == pytest.approx(-1.3 + vehicle.max_decel * 0.1)
+    assert slower.acceleration == vehicle.max_decel
+
+
+def test_the_odometry_turn_limit_is_the_trucks_yaw_rate():
+    """nav_track_yaw_rate_units: v_max tan(max_steer) / L = 4 x 0.577 / 0.5 = 4.62 rad/s, so a
+    0.6 rad turn in 0.1 s (0.46 + 0.35 rad margin = 0.81) is driving, 0.9 rad is a jump."""
+    vehicle = VehicleConfig()
+    track = NavigatorSettings().track
+    assert track.yaw_rate_max == pytest.approx(vehicle.v_max * math.tan(vehicle.max_steer) / vehicle.wheelbase)
+    tracker = OdometryTracker(track)
+    assert tracker.accept(T0, np.zeros(3)).refused is None
+    assert tracker.accept(T0 + 100 * MS, np.array([0.0, 0.0, 0.6])).refused is None
+    assert tracker.accept(T0 + 200 * MS, np.array([0.0, 0.0, 1.5])).refused is not None
+
+
+def test_a_goal_heading_across_plus_minus_pi_is_the_same_goal():
+    """nav_same_goal_nowrap: 179 deg and -179 deg are 2 deg apart (< goal_yaw_tolerance 5 deg)."""
+    nav = Navigator()
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(179.0))
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(-179.0))
+    assert nav.goal_yaw == pytest.approx(math.radians(179.0))
+    nav.set_goal(np.array([5.0, 0.0]), yaw=math.radians(-170.0))  # 11 deg: a turned goal
+    assert nav.goal_yaw == pytest.approx(math.radians(-170.0))
+
+
+def test_the_wider_sampling_ends_when_progress_resumes():
+    """prog_noise_latched: explore_gain applies while stalled only; the geodesic switch (not
+    the noise) is what stays on until the goal changes."""
+    checker = ProgressChecker(ProgressConfig(time_allowance=1.0, explore_gain=2.0, switch_to_geodesic=True))
+    checker.update(T0, 5.0)
+    assert checker.update(T0 + 1500 * MS, 5.0)
+    assert checker.noise_scale == 2.0
+    assert not checker.update(T0 + 1600 * MS, 4.0)  # 1 m closer: progress
+    assert checker.noise_scale == 1.0
+    assert checker.use_geodesic
+
+
+def test_rate_space_noise_is_a_random_walk_ending_at_the_configured_std():
+    """base_rate_noise_scale: "a random walk over the steps whose std reaches noise_std at the
+    end of the horizon": step k (0-based) has std noise_std sqrt((k + 1) / T)."""
+    from uge_mpc_ros.controllers import make_controller
+
+    controller = make_controller("mppi", VehicleConfig(), CostConfig(), horizon=16, noise_space="rate", seed=5)
+    noise = controller.noise((20000,))  # (20000, 16, 2)
+    std = noise.std(axis=0)
+    expected = np.outer(np.sqrt(np.arange(1, 17) / 16), controller.noise_std)
+    np.testing.assert_allclose(std, expected, rtol=0.04)
+
+
+def test_the_range_covering_components_span_the_speeds_above_the_lowest_up_to_v_max():
+    """mog_range_standstill: 8 components = 2 speeds x 4 steering angles; speeds v_max / 2 and
+    v_max (never standstill), steering from -30 to +30 deg; component 0 is the nominal."""
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.controllers.mog_mppi import cover_range
+
+    vehicle = VehicleConfig(actuator_limits=False)
+    controller = make_controller("mog_mppi", vehicle, CostConfig(), horizon=5)
+    nominal = np.tile([1.0, 0.05], (5, 1))
+    out = cover_range(controller, nominal, 9)
+    np.testing.assert_array_equal(out[0], nominal)
+    assert np.all(out[1:] == out[1:, :1])  # each a constant control
+    first = out[1:, 0]
+    assert sorted(set(first[:, 0].tolist())) == [2.0, 4.0]
+    s = vehicle.max_steer
+    np.testing.assert_allclose(np.unique(first[:, 1]), [-s, -s / 3, s / 3, s], atol=1e-12)
+
+
+def test_odometry_re_sent_with_the_same_stamp_replaces_the_pose():
+    """odom_equal_stamp_refused: only an older stamp is out of order; the newer message with
+    an equal stamp wins (PoseHistory keeps one pose per stamp)."""
+    tracker = OdometryTracker(TrackConfig())
+    assert tracker.accept(T0, np.zeros(3)).refused is None
+    assert tracker.accept(T0 + 10 * MS, np.array([0.01, 0.0, 0.0])).refused is None
+    assert tracker.accept(T0 + 10 * MS, np.array([0.02, 0.0, 0.0])).refused is None
+    stamp, pose = tracker.newest
+    assert stamp == T0 + 10 * MS
+    np.testing.assert_array_equal(pose, [0.02, 0.0, 0.0])
+    assert tracker.accept(T0 + 9 * MS, np.array([0.02, 0.0, 0.0])).refused is not None
+
+
+@pytest.mark.parametrize("degrees", [31.0, -58.0, 137.0])
+def test_a_no_return_ray_clears_every_cell_it_crosses_by_more_than_half_a_cell(degrees):
+    """lm_ray_step: the chord of the ray through each 0.1 m cell, measured by sampling the ray
+    every 0.1 mm, decides: a cell crossed over more than half a cell is cleared (-0.4), a cell
+    the ray does not cross is untouched."""
+    from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+
+    config, angle = LocalMapConfig(), math.radians(degrees)
+    rc = RollingCostmap(config)
+    origin = np.array([0.013, 0.027])
+    rc.update(np.array([*origin, 0.0]), np.array([np.inf]), angle, 0.01, 0.1, 3.0)
+    s = np.arange(0.0, 3.0, 1e-4)
+    col = np.floor((origin[0] + np.cos(angle) * s) / config.resolution).astype(int) - rc.origin_cell[0]
+    row = np.floor((origin[1] + np.sin(angle) * s) / config.resolution).astype(int) - rc.origin_cell[1]
+    chord = np.zeros(rc.log_odds.shape)
+    np.add.at(chord, (row, col), 1e-4)
+    crossed = chord > 0.5 * config.resolution + 1e-3
+    assert crossed.sum() > 20
+    np.testing.assert_allclose(rc.log_odds[crossed], config.miss_log_odds, rtol=1e-6)
+    assert np.all(rc.log_odds[chord == 0] == 0.0)
+
+
+def test_a_return_that_brings_a_cell_exactly_to_the_threshold_does_not_mark_it():
+    """lm_occupied_ge through fusion: with hit_log_odds configured equal to occupied_log_odds
+    (0.5, a legal setting), one return leaves the cell at exactly the threshold (0.5 is exact
+    in float32): not an obstacle ("above this evidence"); a second return marks it."""
+    from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+
+    rc = RollingCostmap(LocalMapConfig(hit_log_odds=0.5, occupied_log_odds=0.5))
+    ranges = np.array([2.0])  # one beam, straight ahead: its return is the only hit
+    rc.update(np.array([0.05, 0.05, 0.0]), ranges, 0.0, 0.01, 0.1, 10.0)
+    assert rc.log_odds.max() == 0.5
+    assert not rc.occupied.any()
+    rc.update(np.array([0.05, 0.05, 0.0]), ranges, 0.0, 0.01, 0.1, 10.0)
+    assert rc.occupied.sum() == 1

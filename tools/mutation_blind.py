@@ -15,6 +15,9 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --check         # only: does each mutant apply?
     .venv/bin/python tools/mutation_blind.py --dds-only      # DDS stage of the recorded survivors
     .venv/bin/python tools/mutation_blind.py --all --tests test/test_pinned_blind.py   # "after"
+    .venv/bin/python tools/mutation_blind.py --totals        # counts over both into the json
+    .venv/bin/python tools/mutation_blind.py --all --resume --ignore test/test_pinned_blind.py
+        # the reserve against the suite without the tests written after the list was seen
 """
 
 from __future__ import annotations
@@ -118,9 +121,12 @@ def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
 
 
 def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
-            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None) -> dict:
+            baseline_dds_failures: list[str] | None = None, tests: list[str] | None = None,
+            ignore: list[str] | None = None) -> dict:
     name = mutant.id if mutant else "baseline"
     record: dict = {"id": name}
+    if ignore:
+        record["ignored_tests"] = list(ignore)
     if mutant:
         record.update(file=mutant.file, old=mutant.old, new=mutant.new, why=mutant.why)
     with tempfile.TemporaryDirectory(prefix=f"mut_{name}_") as tmp:
@@ -133,7 +139,9 @@ def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previ
         if previous is not None and previous.get("non_dds_rc") == 0 and previous.get("old") == record.get("old"):
             record.update({k: previous[k] for k in ("non_dds_rc", "non_dds_s") if k in previous})  # --dds-only
         else:
-            targets = list(tests) if tests else related_first(copy, mutant) + NON_DDS
+            skip = {str(Path(f)) for f in ignore or ()}
+            targets = list(tests) if tests else ([f for f in related_first(copy, mutant) if f not in skip]
+                                                 + NON_DDS + [f"--ignore={f}" for f in sorted(skip)])
             rc, out, secs = run_pytest(python, copy, targets, timeout)
             record.update(non_dds_rc=rc, non_dds_s=round(secs, 1))
             if rc != 0:
@@ -180,6 +188,27 @@ def load() -> dict:
     return {"mutants": []}
 
 
+# Mutants judged equivalent (no input tells them from the code): id -> why. None so far.
+EQUIVALENT: dict[str, str] = {}
+
+
+def totals(data: dict) -> dict:
+    """Over the whole list: applied, killed by the whole suite ("before", either stage), killed
+    after (before, or by the 'after' tests), equivalent, and the ids of the rest."""
+    rows = data_rows(data)
+    after = data.get("after", {}).get("mutants", {})
+    ids = [m.id for m in MUTANTS]
+    ran = [i for i in ids if i in rows and rows[i].get("status") != "does not apply"]
+    before = [i for i in ran if rows[i]["status"] == "killed"]
+    killed_after = [i for i in ids if i in before or after.get(i, {}).get("status") == "killed"]
+    return {"mutants": len(ids), "applied_and_run": len(ran), "killed_before": len(before),
+            "killed_before_only_by_dds": [i for i in before if rows[i].get("stage") == "dds"],
+            "killed_after": len(killed_after), "equivalent": sorted(EQUIVALENT),
+            "survived_before": [i for i in ran if i not in before],
+            "not_run_before": [i for i in ids if i not in rows],
+            "not_killed_after": [i for i in ids if i not in killed_after and i not in EQUIVALENT]}
+
+
 def save_after(data: dict, record: dict, tests: list[str]) -> None:
     """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
     with _lock:
@@ -223,14 +252,28 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=1800.0, help="s per pytest run")
     parser.add_argument("--python", default=str(ROOT / ".venv" / "bin" / "python"))
     parser.add_argument("--tests", nargs="*", help="run only these tests (no DDS stage); recorded under 'after'")
+    parser.add_argument("--totals", action="store_true",
+                        help="only: write the totals over the whole list into the json (after the runs)")
+    parser.add_argument("--in-order", action="store_true",
+                        help="run --only's mutants in the order given (default: round robin over the files)")
+    parser.add_argument("--ignore", nargs="*", default=[],
+                        help="non-DDS stage without these test files (recorded per mutant as ignored_tests)")
     args = parser.parse_args(argv)
 
     chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
+    if args.in_order and args.only:
+        chosen.sort(key=lambda m: args.only.index(m.id))
     unknown = set(args.only or ()) - {m.id for m in MUTANTS}
     if unknown:
         parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
     if len({m.id for m in MUTANTS}) != len(MUTANTS):
         parser.error("duplicate mutant ids in tools/mutants_blind.py")
+    if args.totals:
+        data = load()
+        data["totals"] = totals(data)
+        OUT.write_text(json.dumps(data, indent=1) + "\n")
+        print(json.dumps(data["totals"], indent=1))
+        return 0
     if args.check:
         bad = 0
         for m in chosen:
@@ -263,7 +306,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             record = run_one(args.python, m, not args.no_dds, args.timeout,
                              recorded.get(m.id) if args.dds_only else None,
-                             recorded.get("baseline", {}).get("dds_failures"))
+                             recorded.get("baseline", {}).get("dds_failures"), ignore=args.ignore)
             save(data, record)
         secs = record.get("non_dds_s", 0) + record.get("dds_s", 0)
         print(f"{m.id:28s} {record['status']:15s} {secs:7.1f} s  {record.get('first_failure', record.get('detail', ''))}",
@@ -275,7 +318,8 @@ def main(argv: list[str] | None = None) -> int:
     for m in chosen:
         rank[m.file] = rank.get(m.file, -1) + 1
         order.append((rank[m.file], m))
-    chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
+    if not (args.in_order and args.only):
+        chosen = [m for _, m in sorted(order, key=lambda rm: rm[0])]
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         list(pool.map(job, chosen))
     print(json.dumps(data["summary"]))
