@@ -202,9 +202,12 @@ MUTANTS: list[Mutant] = [
            "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.125 * quad",
            "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.25 * quad",
            "compiled log BC weights the Mahalanobis term 1/4 instead of 1/8"),
+    # retargeted after the speed merge: the cycle's covariance is the one-pass kernel's copy
     Mutant("kern_cov_xy_term", "uge_mpc_ros/kernels.py",
-           "xy + a * yt + c * xt + a * c * tt,",
-           "xy + a * yt + c * xt,",
+           "c = vdt * cos_th\n        xx, yy, xy, xt, yt = (\n            xx + 2.0 * a * xt + a * a * tt + qx,\n"
+           "            yy + 2.0 * c * yt + c * c * tt + qy,\n            xy + a * yt + c * xt + a * c * tt,",
+           "c = vdt * cos_th\n        xx, yy, xy, xt, yt = (\n            xx + 2.0 * a * xt + a * a * tt + qx,\n"
+           "            yy + 2.0 * c * yt + c * c * tt + qy,\n            xy + a * yt + c * xt,",
            "compiled covariance recursion drops the a*c*tt term of the xy entry"),
     Mutant("gauss_tt_growth", "uge_mpc_ros/gaussian.py",
            "cov[..., TT] = (t + 1) * qth",
@@ -220,8 +223,8 @@ MUTANTS: list[Mutant] = [
            "out[..., -1, :] = 0.0",
            "the warm start's tail is padded with a stop instead of the last control"),
     Mutant("uge_mask_offset", "uge_mpc_ros/controllers/uge.py",
-           "mask = ~np.eye(n, dtype=bool)[1:][:, None, :]  # candidate of particle i+1 vs n != i+1",
-           "mask = ~np.eye(n, dtype=bool)[:-1][:, None, :]  # candidate of particle i+1 vs n != i+1",
+           "mask = ~np.eye(n, dtype=bool)[1:][:, None, :]\n",
+           "mask = ~np.eye(n, dtype=bool)[:-1][:, None, :]\n",
            "each candidate is compared with its own particle and never with its neighbour"),
     Mutant("mog_range_standstill", "uge_mpc_ros/controllers/mog_mppi.py",
            "speeds = v_lo + (v_hi - v_lo) * np.arange(1, n_v + 1) / n_v  # never standing still",
