@@ -202,12 +202,9 @@ MUTANTS: list[Mutant] = [
            "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.125 * quad",
            "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.25 * quad",
            "compiled log BC weights the Mahalanobis term 1/4 instead of 1/8"),
-    # retargeted after the speed merge: the cycle's covariance is the one-pass kernel's copy
     Mutant("kern_cov_xy_term", "uge_mpc_ros/kernels.py",
-           "c = vdt * cos_th\n        xx, yy, xy, xt, yt = (\n            xx + 2.0 * a * xt + a * a * tt + qx,\n"
-           "            yy + 2.0 * c * yt + c * c * tt + qy,\n            xy + a * yt + c * xt + a * c * tt,",
-           "c = vdt * cos_th\n        xx, yy, xy, xt, yt = (\n            xx + 2.0 * a * xt + a * a * tt + qx,\n"
-           "            yy + 2.0 * c * yt + c * c * tt + qy,\n            xy + a * yt + c * xt,",
+           "xy + a * yt + c * xt + a * c * tt,",
+           "xy + a * yt + c * xt,",
            "compiled covariance recursion drops the a*c*tt term of the xy entry"),
     Mutant("gauss_tt_growth", "uge_mpc_ros/gaussian.py",
            "cov[..., TT] = (t + 1) * qth",

@@ -197,6 +197,18 @@ def rollout_flat(state, controls, dt, wheelbase, out):
 
 
 # -- covariance --------------------------------------------------------------------------------
+@njit(inline="always", fastmath=False, error_model=ERRORS)
+def _covariance_step(xx, yy, tt, xy, xt, yt, a, c, qx, qy, qth):
+    """One step of Sigma' = A Sigma A^T + Q on the six distinct entries (A: the bicycle's
+    Jacobian, a = -v dt sin(theta), c = v dt cos(theta)); the one formula both covariance kernels use."""
+    return (xx + 2.0 * a * xt + a * a * tt + qx,
+            yy + 2.0 * c * yt + c * c * tt + qy,
+            tt + qth,
+            xy + a * yt + c * xt + a * c * tt,
+            xt + a * tt,
+            yt + c * tt)
+
+
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
 def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
     xx, yy, tt, xy, xt, yt = qx, qy, qth, 0.0, 0.0, 0.0
@@ -206,14 +218,7 @@ def _covariance_one(b, states, controls, dt, qx, qy, qth, out):
         vdt = controls[b, t, 0] * dt
         a = -vdt * math.sin(states[b, t, 2])
         c = vdt * math.cos(states[b, t, 2])
-        xx, yy, xy, xt, yt = (
-            xx + 2.0 * a * xt + a * a * tt + qx,
-            yy + 2.0 * c * yt + c * c * tt + qy,
-            xy + a * yt + c * xt + a * c * tt,
-            xt + a * tt,
-            yt + c * tt,
-        )
-        tt = tt + qth
+        xx, yy, tt, xy, xt, yt = _covariance_step(xx, yy, tt, xy, xt, yt, a, c, qx, qy, qth)
         out[b, t + 1, 0], out[b, t + 1, 1], out[b, t + 1, 2] = xx, yy, tt
         out[b, t + 1, 3], out[b, t + 1, 4], out[b, t + 1, 5] = xy, xt, yt
 
@@ -401,14 +406,7 @@ def _rollout_cov_one(b, state, controls, dt, wheelbase, qx, qy, qth, states, cov
         states[b, t + 1, 0], states[b, t + 1, 1], states[b, t + 1, 2] = x, y, th
         a = -vdt * sin_th
         c = vdt * cos_th
-        xx, yy, xy, xt, yt = (
-            xx + 2.0 * a * xt + a * a * tt + qx,
-            yy + 2.0 * c * yt + c * c * tt + qy,
-            xy + a * yt + c * xt + a * c * tt,
-            xt + a * tt,
-            yt + c * tt,
-        )
-        tt = tt + qth
+        xx, yy, tt, xy, xt, yt = _covariance_step(xx, yy, tt, xy, xt, yt, a, c, qx, qy, qth)
         covs[b, t + 1, 0], covs[b, t + 1, 1], covs[b, t + 1, 2] = xx, yy, tt
         covs[b, t + 1, 3], covs[b, t + 1, 4], covs[b, t + 1, 5] = xy, xt, yt
         dets[b, t + 1] = xx * (yy * tt - yt * yt) - xy * (xy * tt - yt * xt) + xt * (xy * yt - yy * xt)
