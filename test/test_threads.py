@@ -227,6 +227,10 @@ def test_a_process_forked_after_the_pool_started_runs_the_plain_variants(threads
     monkeypatch.setattr(kernels, "MIN_PARALLEL_ITEMS", 1)
     threads(2)
     here = _forked_rollout(None)  # starts the pool in this process
-    with multiprocessing.get_context("fork").Pool(1) as pool:
+    pool = multiprocessing.get_context("fork").Pool(1)
+    try:
         there = pool.map_async(_forked_rollout, [0]).get(timeout=120)[0]
+    finally:  # close + join (sentinels), not terminate: SIGTERM may be handled in the child
+        pool.close()
+        pool.join()
     assert np.array_equal(here, there)

@@ -49,8 +49,9 @@ def _params_files(args: list[str]) -> str:
 def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = None,
              executor_factory: Callable[[], Executor] = SingleThreadedExecutor) -> int:
     args = sys.argv if args is None else args
-    signal.signal(signal.SIGINT, _request_stop)
-    signal.signal(signal.SIGTERM, _request_stop)
+    # Restored on return: a process that runs a node in-process (tests, tools) must not keep a
+    # handler that ignores SIGTERM, or its forked children (multiprocessing pools) cannot be stopped.
+    previous = {sig: signal.signal(sig, _request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     except RuntimeError as exc:  # RCLError: e.g. a params file that does not parse or exist
@@ -85,4 +86,6 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
                     print(f"shutdown: {exc}", file=sys.stderr)
             node.destroy_node()
         rclpy.try_shutdown()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     return code
