@@ -29,6 +29,24 @@ def domain_id():
 
 
 @pytest.fixture
+def in_process_controller(domain_id: int):
+    """The controller node in this process (on the default context, shut down afterwards)."""
+    import rclpy
+
+    from uge_mpc_ros.ros.controller_node import ControllerNode
+
+    rclpy.init(domain_id=domain_id)
+    n = None
+    try:
+        n = ControllerNode()
+        yield n
+    finally:
+        if n is not None:
+            n.destroy_node()
+        rclpy.try_shutdown()
+
+
+@pytest.fixture
 def launch(domain_id: int, tmp_path: Path):
     """``launch("controller" | "fake_lidar", params_file=None, ros_args=(), **params) -> Popen``
     (``ros_args``: e.g. ``["-r", "__ns:=/truck"]``); every process still running at teardown is

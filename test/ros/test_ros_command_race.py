@@ -13,21 +13,9 @@ from uge_mpc_ros.ros import conversions as cv
 
 
 @pytest.fixture
-def node(domain_id):
-    import rclpy
-
-    from uge_mpc_ros.ros.controller_node import ControllerNode
-
-    rclpy.init(domain_id=domain_id)
-    n = None
-    try:
-        n = ControllerNode()
-        n.safety.stop()  # the test calls the watchdog's tick itself, at the moment it needs
-        yield n
-    finally:
-        if n is not None:
-            n.destroy_node()
-        rclpy.try_shutdown()
+def node(in_process_controller):
+    in_process_controller.safety.stop()  # the test calls the watchdog's tick itself, at the moment it needs
+    return in_process_controller
 
 
 def test_a_watchdog_zero_during_a_cycle_limits_that_cycle_and_the_next(node, monkeypatch):

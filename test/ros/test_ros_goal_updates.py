@@ -10,21 +10,8 @@ from uge_mpc_ros.ros import conversions as cv
 
 
 @pytest.fixture
-def node(domain_id):
-    """The controller node in this process (on the default context, shut down afterwards)."""
-    import rclpy
-
-    from uge_mpc_ros.ros.controller_node import ControllerNode
-
-    rclpy.init(domain_id=domain_id)
-    n = None
-    try:
-        n = ControllerNode()
-        yield n
-    finally:
-        if n is not None:
-            n.destroy_node()
-        rclpy.try_shutdown()
+def node(in_process_controller):
+    return in_process_controller
 
 
 def goal_msg(x, y, yaw=0.0):
