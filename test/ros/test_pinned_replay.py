@@ -97,7 +97,7 @@ def test_replay_fuses_exactly_the_scans_the_node_fused(monkeypatch):
     assert node_fused[4] == [] and node_fused[5] == list(range(460, 620, 20))  # 10 arrived, the newest 8 kept
     assert data.cycles[4]["scans_fused"] == 0
 
-    monkeypatch.setattr(replay, "load_bag", lambda path: data)
+    monkeypatch.setattr(replay, "load_bag", lambda path, inputs=None: data)
     result = replay.replay_bag("scripted")
     assert result.mode == "recorded cycles" and len(result.cycles) == 9
     assert per_cycle(log) == node_fused

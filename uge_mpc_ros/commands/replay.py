@@ -15,7 +15,14 @@ from . import _threads
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("bag", type=Path, help="rosbag2 folder (mcap or sqlite3), or its .mcap / .db3 file")
+    p.add_argument("bag", type=Path, help="rosbag2 folder (mcap or sqlite3), its .mcap / .db3 file, or a ROS 1 .bag")
+    p.add_argument("--scan-topic", default=None,
+                   help="LaserScan topic (default /scan, else the bag's only LaserScan topic)")
+    p.add_argument("--odom-topic", default=None,
+                   help="Odometry topic (default /odom, else the only one; none: the pose from /tf)")
+    p.add_argument("--odom-frame", default=None, help="odometry frame (default: the odometry's, else odom)")
+    p.add_argument("--base-frame", default=None,
+                   help="vehicle frame (default: the odometry's child frame, else base_link or base_footprint)")
     p.add_argument("--method", choices=METHODS, default=None, help="controller (default: the recorded one)")
     p.add_argument("--set", action="append", default=[], metavar="NAME:=VALUE",
                    help="override a recorded controller parameter (repeatable)")
@@ -44,11 +51,16 @@ def run(args: argparse.Namespace) -> int:
 
 def offline(args: argparse.Namespace) -> int:
     from ..ros.params import parse_assignment
-    from ..ros.replay import draw_replay, replay_bag
+    from ..ros.replay import Inputs, draw_replay, replay_bag
 
     overrides = dict(parse_assignment(a) for a in args.set)
     goal = None if args.goal is None else np.asarray(args.goal, float)
-    result = replay_bag(args.bag, args.method, overrides, goal, args.rate)
+    if goal is not None and not np.isfinite(goal).all():
+        raise ValueError(f"--goal {args.goal[0]} {args.goal[1]}: must be finite")
+    inputs = Inputs(args.scan_topic, args.odom_topic, args.odom_frame, args.base_frame)
+    result = replay_bag(args.bag, args.method, overrides, goal, args.rate, inputs=inputs)
+    for note in result.notes:  # what replay chose or assumed about the bag
+        print(f"note: {note}")
     out = args.out or Path("out/replay") / args.bag.resolve().name
     out.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -97,6 +109,8 @@ def _format(s: dict) -> str:
         f"actuation: peak accel {f(s['peak_accel'], '{:.2f}')} m/s^2, decel {f(s['peak_decel'], '{:.2f}')} m/s^2, "
         f"steering rate {f(s['peak_steer_rate'], '{:.2f}')} rad/s, mean |steering change| "
         f"{f(s['mean_steer_change_deg'], '{:.2f}')} deg per cycle",
+        f"scans fused {s['scans_fused']}; refusals: "
+        + ("; ".join(f"{n} x {k}" for k, v in s["faults"].items() for n in [v]) or "none"),
         f"vs recorded ({s['compared_cycles']} cycles): |dv| max {f(s['speed_diff_max'], '{:.3g}')} "
         f"mean {f(s['speed_diff_mean'], '{:.3g}')} m/s, |ddelta| max {f(s['steer_diff_max'], '{:.3g}')} "
         f"mean {f(s['steer_diff_mean'], '{:.3g}')} rad; identical {s['identical_commands']}",

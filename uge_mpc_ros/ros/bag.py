@@ -5,6 +5,12 @@ publishes those bytes unchanged at the recorded pace. Reading decodes with a ros
 typestore (ROS 2 Jazzy plus the Ackermann messages), so offline replay needs no DDS. The log
 time of a message is the recorder's clock at reception, as with ``ros2 bag record``.
 
+A ROS 1 ``.bag`` file (someone else's log) is read too: each message's ROS 1 bytes are converted
+to CDR of the ROS 2 type of the same name (rosbags converts the Header, dropping ``seq``, and
+the time fields), after checking that the bag's definition is the one ROS 1 Noetic has (its
+md5), so every reader downstream sees the same messages as from a rosbag2. The old
+``tf/tfMessage`` is read as ``tf2_msgs/TFMessage`` (the same fields).
+
 As rosbag2 does, a topic's connection is added to the bag when its first message arrives, with
 the QoS profiles its publishers offer (``offered_qos_profiles`` in the metadata, what
 ``ros2 bag play`` publishes with: a latched ``/tf_static`` stays latched on replay). A topic
@@ -22,9 +28,10 @@ from pathlib import Path
 from typing import Any, Iterable, Iterator, NamedTuple
 
 from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
+from rosbags.rosbag1 import Reader as Reader1, ReaderError as Reader1Error
 from rosbags.rosbag2 import Reader, ReaderError, StoragePlugin, Writer
 from rosbags.serde import SerdeError
-from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from rosbags.typesys import Stores, TypesysError, get_types_from_msg, get_typestore
 
 # What a closed-loop run records: topic -> message type.
 TOPICS: dict[str, str] = {
@@ -44,6 +51,8 @@ LATCHED = {"/uge_mpc_node/config", "/fake_lidar_node/status", "/tf_static"}
 OPTIONAL = {"/clock"}  # in the bag only when something was published on it
 STORAGES = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
 _ACKERMANN = ("AckermannDrive", "AckermannDriveStamped")
+# ROS 1 types read as a ROS 2 type of another name (the same fields)
+ROS1_ALIASES = {"tf/msg/tfMessage": "tf2_msgs/msg/TFMessage"}
 
 
 class BagMessage(NamedTuple):
@@ -116,12 +125,51 @@ class BagError(ValueError):
 
 
 # What a damaged bag raises inside rosbags / sqlite / the CDR decoder.
-_READ_ERRORS = (ReaderError, SerdeError, sqlite3.Error, struct.error, KeyError, IndexError, ValueError, OSError)
+_READ_ERRORS = (ReaderError, Reader1Error, SerdeError, TypesysError, sqlite3.Error, struct.error, KeyError,
+                IndexError, ValueError, OSError)
+
+
+def is_ros1(path: str | Path) -> bool:
+    """A ROS 1 bag is one file ending in .bag (rosbag2 is a folder, a .mcap or a .db3)."""
+    return Path(path).suffix == ".bag"
+
+
+def open_reader(path: str | Path):
+    """rosbags' reader for the bag (ROS 1 or rosbag2); both have connections, topics, messages."""
+    return Reader1(Path(path)) if is_ros1(path) else Reader(Path(path))
+
+
+def ros2_type(msgtype: str) -> str:
+    return ROS1_ALIASES.get(msgtype, msgtype)
+
+
+@lru_cache(maxsize=1)
+def _noetic():
+    """ROS 1 Noetic's definitions (for the md5 check), plus the two TF messages it lacks."""
+    store = get_typestore(Stores.ROS1_NOETIC)
+    tf = "geometry_msgs/TransformStamped[] transforms\n"
+    store.register({**get_types_from_msg(tf, "tf2_msgs/msg/TFMessage"), **get_types_from_msg(tf, "tf/msg/tfMessage")})
+    return store
+
+
+def ros1_problem(conn) -> str | None:
+    """Why a ROS 1 connection cannot be read as its ROS 2 type (None: it can)."""
+    target = ros2_type(conn.msgtype)
+    if target not in typestore().fielddefs:
+        return f"has the ROS 1 type {conn.msgtype}, which has no ROS 2 counterpart here"
+    try:
+        md5 = _noetic().generate_msgdef(conn.msgtype)[1]
+    except TypesysError:
+        md5 = None
+    if md5 is not None and conn.digest and conn.digest != md5:
+        return f"has a definition of {conn.msgtype} other than ROS 1 Noetic's (md5 {conn.digest}, not {md5})"
+    return None
 
 
 def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode: bool = True) -> Iterator[BagMessage]:
-    """Messages of a bag (directory, .mcap or .db3) in log-time order; a damaged bag raises
-    :class:`BagError` (also part-way through, so a caller must not commit output before the end)."""
+    """Messages of a bag (directory, .mcap, .db3 or ROS 1 .bag) in log-time order; a damaged bag
+    raises :class:`BagError` (also part-way through, so a caller must not commit output before
+    the end). ROS 1 messages come as their ROS 2 type (decoded, or as CDR bytes)."""
     try:
         yield from _read_messages(path, topics, decode)
     except (BagError, FileNotFoundError):  # a missing bag names itself already
@@ -133,26 +181,33 @@ def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode:
 def _read_messages(path: str | Path, topics: Iterable[str] | None, decode: bool) -> Iterator[BagMessage]:
     store = typestore()
     wanted = None if topics is None else set(topics)
-    with Reader(Path(path)) as reader:
+    ros1 = is_ros1(path)
+    with open_reader(path) as reader:
         conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
         if not conns:
             return
         for conn in conns:
+            msgtype = ros2_type(conn.msgtype)
             expected = TOPICS.get(conn.topic)
-            if decode and expected is not None and conn.msgtype != expected:
+            if decode and expected is not None and msgtype != expected:
                 raise BagError(f"bag {path}: topic {conn.topic} has type {conn.msgtype}, expected {expected}")
-            if decode and conn.msgtype not in store.fielddefs:
+            if ros1 and (problem := ros1_problem(conn)) is not None:
+                raise BagError(f"bag {path}: topic {conn.topic} {problem}")
+            if decode and msgtype not in store.fielddefs:
                 raise BagError(f"bag {path}: topic {conn.topic} has unknown message type {conn.msgtype}")
         for conn, log_ns, raw in reader.messages(connections=conns):
-            msg = store.deserialize_cdr(raw, conn.msgtype) if decode else bytes(raw)
-            yield BagMessage(conn.topic, conn.msgtype, int(log_ns), msg)
+            msgtype = ros2_type(conn.msgtype)
+            if ros1:
+                raw = store.ros1_to_cdr(raw, msgtype)
+            msg = store.deserialize_cdr(raw, msgtype) if decode else bytes(raw)
+            yield BagMessage(conn.topic, msgtype, int(log_ns), msg)
 
 
 def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
-    """topic -> (message type, count)."""
+    """topic -> (message type, count); a ROS 1 type as the ROS 2 type it is read as."""
     try:
-        with Reader(Path(path)) as reader:
-            return {t: (info.msgtype, info.msgcount) for t, info in reader.topics.items()}
+        with open_reader(path) as reader:
+            return {t: (ros2_type(info.msgtype), info.msgcount) for t, info in reader.topics.items()}
     except FileNotFoundError:
         raise
     except _READ_ERRORS as exc:
@@ -249,7 +304,7 @@ class BagPlayer:
 
     def play(self) -> int:
         """Blocking; returns the number of messages published."""
-        with Reader(self.path) as reader:
+        with open_reader(self.path) as reader:
             first = reader.start_time + int(self.start * 1e9)  # bag time where playing starts
         start = time.monotonic()
         total = 0

@@ -80,8 +80,18 @@ def odom_msg(pose: np.ndarray, speed: float, yaw_rate: float, ns: int, frame: st
 
 
 def scan_of_msg(msg: Any) -> Scan:
-    return Scan(np.asarray(msg.ranges, dtype=float), float(msg.angle_min), float(msg.angle_increment),
-                float(msg.range_min), float(msg.range_max), float(msg.angle_max))
+    """A LaserScan with ``angle_increment < 0`` (beams listed clockwise, as some drivers publish
+    an inverted sensor) is the same set of beams listed the other way round: reversed here, so
+    the map, which needs increasing angles, fuses it instead of refusing it. Intensities are
+    not used."""
+    ranges = np.asarray(msg.ranges, dtype=float)
+    amin, inc, amax = float(msg.angle_min), float(msg.angle_increment), float(msg.angle_max)
+    if inc < 0 and math.isfinite(inc) and math.isfinite(amin) and ranges.size:
+        first = amin + inc * (ranges.size - 1)  # the last beam listed is the most clockwise
+        # angle_max keeps its distance to angle_min, so the gate's beam-count check still applies
+        amin, inc, amax = first, -inc, first + (amin - amax)
+        ranges = ranges[::-1].copy()
+    return Scan(ranges, amin, inc, float(msg.range_min), float(msg.range_max), amax)
 
 
 def scan_msg(ranges: np.ndarray, config: LidarConfig, ns: int, frame: str = "laser", rate: float = 10.0) -> LaserScan:

@@ -5,8 +5,15 @@ recorded time on exactly the odometry and scans it had used (the stamps are in t
 diagnostics) and with the parameter values the node had applied (``~/config``): the same
 method and seed give the recorded commands again. A bag without them (another driver, another
 controller) is replayed on a fixed-rate grid from the first odometry, compared with the nearest
-recorded ``/drive``. The LiDAR mount comes from the bag's ``/tf_static`` as on the node (the
-``lidar_*`` parameters when it has none). No DDS and no rclpy runtime are involved.
+recorded ``/drive``. The LiDAR mount comes from the bag's TF (``/tf_static`` and ``/tf``) as on
+the node (the ``lidar_*`` parameters when it has none). No DDS and no rclpy runtime are involved.
+
+Someone else's log (ROS 1 ``.bag`` or rosbag2) is read the same way, see :class:`Inputs`: the scan
+and odometry topics are the default names, else the only topic of the type (two: an error naming
+them); without an odometry topic the pose comes from ``/tf`` (the chain odometry frame -> base
+frame). Each scan gets the mount TF gives at its arrival, as the node would see it; a goal in
+another frame than the odometry's is transformed with TF, or refused. A bag that cannot be
+replayed raises ``ValueError`` with the one reason (the CLI prints it and exits 2).
 """
 
 from __future__ import annotations
@@ -25,10 +32,25 @@ from ..frames import FrameError, PlanarMount, TransformTree, planar_mount
 from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, Scan
 from . import conversions as cv
-from .bag import read_messages
+from .bag import bag_topics, read_messages
 from .params import default_values, goal_from_values, settings_from_values
 
-_TOPICS = ("/scan", "/odom", "/drive", "/diagnostics", "/uge_mpc_node/config", "/goal_pose", "/tf_static")
+_OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
+SCAN_TYPE, ODOM_TYPE, GOAL_TYPE = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped"
+GOAL_TOPICS = ("/goal_pose", "/move_base_simple/goal")  # Nav2 / RViz 2, and RViz of ROS 1
+MAX_BACKWARD_NS = 1_000_000_000  # stamps of one topic going back more than this: a restarted log
+MIN_GAP_NS = 1_000_000_000  # the grid skips a silence longer than this (or twice stale_timeout)
+
+
+@dataclass(frozen=True)
+class Inputs:
+    """Which topics and frames of a bag replay reads; None: the default name, else the only
+    candidate. Without an odometry topic the pose is TF's ``odom_frame -> base_frame``."""
+
+    scan_topic: str | None = None
+    odom_topic: str | None = None
+    odom_frame: str | None = None  # default "odom"
+    base_frame: str | None = None  # default: the recording node's, else the odometry's child frame, else base_link
 
 
 @dataclass
@@ -44,6 +66,8 @@ class ReplayCycle:
     best_cost: float
     goal_distance: float
     recorded_status: str | None = None
+    scans_fused: int = 0
+    faults: tuple[str, ...] = ()
 
 
 @dataclass
@@ -55,6 +79,11 @@ class BagData:
     drives: list[tuple[int, np.ndarray]] = field(default_factory=list)
     goals: list[tuple[int, np.ndarray]] = field(default_factory=list)
     tf_static: TransformTree = field(default_factory=TransformTree)  # the LiDAR mount, as the node saw it
+    notes: list[str] = field(default_factory=list)  # what replay chose or assumed, for the report
+    scan_topic: str = "/scan"
+    odom_source: str = "/odom"  # the topic, or "/tf odom -> base_link"
+    odom_frame: str = "odom"
+    base_frame: str = "base_link"
 
 
 @dataclass
@@ -67,6 +96,7 @@ class ReplayResult:
     costmap: Costmap | None  # the local map after the last cycle
     plans: list[np.ndarray]  # some planned state sequences, for drawing
     period: float
+    notes: list[str] = field(default_factory=list)
 
     def summary(self) -> dict[str, Any]:
         drive = [c for c in self.cycles if c.status == DRIVING]
@@ -101,26 +131,76 @@ class ReplayResult:
             **command_figures(np.array([c.command for c in self.cycles]).reshape(-1, 2), self.period),
             "recorded_actuation": command_figures(np.array([c.recorded for c in compared]).reshape(-1, 2),
                                                   self.period) if compared else None,
+            "scans_fused": int(sum(c.scans_fused for c in self.cycles)),
+            "faults": _fault_counts(self.cycles),  # the refusals, most frequent first
+            "notes": list(self.notes),
         }
 
 
-def load_bag(path: str | Path) -> BagData:
+def _fault_counts(cycles: list[ReplayCycle], top: int = 6) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for c in cycles:
+        for f in c.faults:
+            counts[f] = counts.get(f, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: -kv[1])[:top])
+
+
+def choose_topic(topics: dict[str, tuple[str, int]], wanted: str | None, default: str, msgtype: str,
+                 option: str) -> tuple[str | None, str | None]:
+    """(topic, note): ``wanted`` if given (it must exist with ``msgtype``), else ``default``, else
+    the only topic of ``msgtype`` with messages (None if there is none); two such: ValueError."""
+    of_type = sorted(t for t, (mt, n) in topics.items() if mt == msgtype and n > 0)
+    if wanted is not None:
+        if wanted not in topics:
+            raise ValueError(f"{option} {wanted}: no such topic in the bag ({msgtype} topics: "
+                             f"{', '.join(of_type) or 'none'})")
+        if topics[wanted][0] != msgtype:
+            raise ValueError(f"{option} {wanted}: has type {topics[wanted][0]}, not {msgtype}")
+        return wanted, None
+    if default in of_type:
+        return default, None
+    if len(of_type) == 1:
+        return of_type[0], f"{of_type[0]}: the bag has no {default}, and it is the only {msgtype} topic ({option} to choose)"
+    if len(of_type) > 1:
+        raise ValueError(f"no {default} and {len(of_type)} {msgtype} topics ({', '.join(of_type)}): "
+                         f"choose one with {option}")
+    return None, None
+
+
+def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
+    inputs = inputs or Inputs()
     data = BagData()
-    scan_frames: list[str] = []
-    for m in read_messages(path, _TOPICS):
-        if m.topic == "/odom":
-            data.odom.append((cv.stamp_ns(m.msg.header.stamp), cv.pose_of_odom(m.msg)))
-        elif m.topic == "/scan":
-            data.scans.append((cv.stamp_ns(m.msg.header.stamp), cv.scan_of_msg(m.msg)))
-            scan_frames.append(m.msg.header.frame_id)
-        elif m.topic == "/tf_static":
-            for t in m.msg.transforms:
-                tr, q = t.transform.translation, t.transform.rotation
-                try:
-                    data.tf_static.set(t.header.frame_id, t.child_frame_id, (tr.x, tr.y, tr.z),
-                                       (q.x, q.y, q.z, q.w), static=True)
-                except FrameError:
-                    pass  # the node refused it as well
+    topics = bag_topics(path)
+    scan_topic, note = choose_topic(topics, inputs.scan_topic, "/scan", SCAN_TYPE, "--scan-topic")
+    if scan_topic is None:
+        raise ValueError(f"{path}: no {SCAN_TYPE} topic with messages (topics: {', '.join(sorted(topics)) or 'none'})")
+    data.notes += [f"scan topic {note}"] if note else []
+    odom_topic, note = choose_topic(topics, inputs.odom_topic, "/odom", ODOM_TYPE, "--odom-topic")
+    data.notes += [f"odometry topic {note}"] if note else []
+    goal_topics = [t for t in GOAL_TOPICS if topics.get(t, ("", 0))[0] == GOAL_TYPE]
+    wanted = {scan_topic, *goal_topics, *(t for t in _OWN if t in topics), *([odom_topic] if odom_topic else [])}
+
+    statics: list[tuple] = []  # transforms of /tf_static: (parent, child, xyz, q, stamp)
+    events: list[tuple[int, int, str, Any]] = []  # (log ns, order, kind, payload): /tf, scans, goals
+    odom_msgs: list[tuple[int, np.ndarray, str, str]] = []  # (stamp, pose, frame, child)
+    last: dict[str, int] = {}
+    for m in read_messages(path, wanted):
+        if m.topic in (scan_topic, odom_topic):
+            ns = cv.stamp_ns(m.msg.header.stamp)
+            _check_monotonic(m.topic, last, ns, m.log_ns)
+        if m.topic == odom_topic:
+            odom_msgs.append((ns, cv.pose_of_odom(m.msg), m.msg.header.frame_id, m.msg.child_frame_id))
+        elif m.topic == scan_topic:
+            events.append((m.log_ns, 1, "scan", (ns, cv.scan_of_msg(m.msg), m.msg.header.frame_id)))
+        elif m.topic in ("/tf_static", "/tf"):
+            tfs = [(t.header.frame_id.lstrip("/"), t.child_frame_id.lstrip("/"),
+                    (t.transform.translation.x, t.transform.translation.y, t.transform.translation.z),
+                    (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w),
+                    cv.stamp_ns(t.header.stamp)) for t in m.msg.transforms]
+            if m.topic == "/tf_static":  # latched: the node has them from the start
+                statics += tfs
+            else:
+                events.append((m.log_ns, 0, "tf", tfs))
         elif m.topic == "/diagnostics":
             rec = cv.parse_diagnostics(m.msg)
             if rec is not None:
@@ -130,27 +210,174 @@ def load_bag(path: str | Path) -> BagData:
             data.configs.append((int(doc["applied_ns"]), doc["values"]))
         elif m.topic == "/drive":
             data.drives.append((cv.stamp_ns(m.msg.header.stamp), cv.command_of_drive(m.msg)))
-        elif m.topic == "/goal_pose":
-            data.goals.append((m.log_ns, cv.goal_of_pose(m.msg)))
-    # each scan with the mount the node took from TF (None: its lidar_* parameters)
-    base = (data.configs[0][1].get("base_frame") if data.configs else None) or "base_link"
-    data.scans = [(ns, replace(scan, mount=_mount(data.tf_static, base, frame)))
-                  for (ns, scan), frame in zip(data.scans, scan_frames)]
+        elif m.topic in goal_topics:
+            events.append((m.log_ns, 2, "goal", (cv.goal_of_pose(m.msg), m.msg.header.frame_id)))
+    events.sort(key=lambda e: (e[0], e[1]))
+    data.scan_topic = scan_topic
+
+    edges = {child: parent for parent, child, *_ in statics}
+    edges.update({child: parent for _, _, kind, tfs in events if kind == "tf" for parent, child, *_ in tfs})
+    own_base = data.configs[0][1].get("base_frame") if data.configs else None
+    odom_child = next((c for *_, c in odom_msgs if c), None)
+    if odom_topic is not None:
+        data.odom = [(ns, pose) for ns, pose, _, _ in odom_msgs]
+        data.odom_source = odom_topic
+        data.odom_frame = inputs.odom_frame or next((f.lstrip("/") for _, _, f, _ in odom_msgs if f), "odom")
+        data.base_frame = inputs.base_frame or own_base or (odom_child or "base_link").lstrip("/")
+        chain = None
+    else:
+        data.odom_frame = inputs.odom_frame or "odom"
+        data.base_frame = inputs.base_frame or own_base or _default_base(edges)
+        chain = _chain(edges, data.base_frame, data.odom_frame)
+        if chain is None:
+            frames = sorted(set(edges) | set(edges.values()))
+            raise ValueError(f"{path}: no odometry: no {ODOM_TYPE} topic, and TF has no chain "
+                             f"{data.odom_frame!r} -> {data.base_frame!r} (frames: {', '.join(frames) or 'none'}); "
+                             f"name them with --odom-topic, or --odom-frame / --base-frame")
+        data.odom_source = f"/tf {data.odom_frame} -> {data.base_frame}"
+        data.notes.append(f"odometry from {data.odom_source} (the bag has no {ODOM_TYPE} topic)")
+
+    _replay_tf(data, statics, events, chain)
+    if odom_topic is None and not data.odom:
+        raise ValueError(f"{path}: no odometry: {data.odom_frame!r} -> {data.base_frame!r} is never on /tf "
+                         f"(only in /tf_static)")
     for items in (data.odom, data.scans, data.configs, data.drives):
         items.sort(key=lambda item: item[0])
     data.cycles.sort(key=lambda rec: rec["stamp_ns"])
+    data.notes += _scan_notes(data)
     return data
+
+
+def _check_monotonic(topic: str, last: dict[str, int], ns: int, log_ns: int) -> None:
+    """A stamp far behind the newest one of its topic: the log was restarted or looped (sim time),
+    and sorting by stamp would interleave two runs."""
+    newest = last.get(topic)
+    if newest is not None and ns < newest - MAX_BACKWARD_NS:
+        raise ValueError(f"stamps on {topic} jump back by {(newest - ns) * 1e-9:.3f} s (at log time {log_ns * 1e-9:.3f} s): "
+                         f"a restarted or looped recording; replay needs stamps that move forward")
+    last[topic] = ns if newest is None else max(newest, ns)
+
+
+def _default_base(edges: dict[str, str]) -> str:
+    frames = set(edges) | set(edges.values())
+    return next((f for f in ("base_link", "base_footprint") if f in frames), "base_link")
+
+
+def _chain(edges: dict[str, str], base: str, odom: str) -> list[str] | None:
+    """The child frames from ``base`` up to (not including) ``odom``, or None if not connected."""
+    chain, frame = [], base
+    while frame != odom:
+        if frame not in edges or len(chain) > len(edges):
+            return None
+        chain.append(frame)
+        frame = edges[frame]
+    return chain
+
+
+def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: list[str] | None) -> None:
+    """Feed TF in arrival order into one tree, as the node's listener does; each scan takes the
+    mount of that moment, each goal is put in the odometry frame, and (``chain``) every /tf
+    update of the odometry chain is an odometry sample."""
+    tree = data.tf_static
+    refused: dict[str, str] = {}
+
+    def put(tfs, static: bool) -> None:
+        for parent, child, xyz, q, ns in tfs:
+            try:
+                tree.set(parent, child, xyz, q, stamp_ns=ns, static=static)
+            except FrameError as exc:  # the node refuses it as well
+                refused.setdefault(f"{parent} -> {child}", str(exc))
+
+    put(statics, True)
+    links = set(chain or ())
+    # a goal is timed on the stamps' clock: its log time less the newest scan's delay (a log
+    # recorded on sim time has stamps far from its log times)
+    delays = [log_ns - p[0] for log_ns, _, kind, p in events if kind == "scan"]
+    delay = delays[0] if delays else 0
+    mounts: dict[tuple[str, int], tuple[PlanarMount | None, str | None]] = {}
+    without, changes, previous = {}, 0, ...
+    for log_ns, _, kind, payload in events:
+        if kind == "tf":
+            put(payload, False)
+            moved = [ns for _, child, _, _, ns in payload if child in links]
+            if moved:
+                try:
+                    t = tree.lookup(data.odom_frame, data.base_frame)
+                except FrameError:
+                    continue
+                yaw = math.atan2(t.rotation[1, 0], t.rotation[0, 0])
+                data.odom.append((max(moved), np.array([t.translation[0], t.translation[1], yaw])))
+        elif kind == "scan":
+            ns, scan, frame = payload
+            delay = log_ns - ns
+            key = (frame, tree.version)
+            if key not in mounts:
+                mounts[key] = _mount(tree, data.base_frame, frame)
+            mount, why = mounts[key]
+            if mount is None:
+                without.setdefault(frame, why)
+            if previous is not ... and mount != previous:
+                changes += 1
+            previous = mount
+            data.scans.append((ns, replace(scan, mount=mount)))
+        else:
+            goal, frame = payload
+            frame = frame.lstrip("/")
+            if frame not in ("", data.odom_frame):
+                try:
+                    goal = tree.lookup(data.odom_frame, frame).apply((goal[0], goal[1], 0.0))[:2]
+                except FrameError as exc:
+                    data.notes.append(f"goal ({goal[0]:.2f}, {goal[1]:.2f}) in frame {frame!r} refused: {exc}")
+                    continue
+                data.notes.append(f"goal in frame {frame!r} is ({goal[0]:.2f}, {goal[1]:.2f}) in {data.odom_frame!r}")
+            data.goals.append((log_ns - delay, np.asarray(goal, dtype=float)))
+    for link, why in refused.items():
+        data.notes.append(f"TF {link} refused: {why}")
+    for frame, why in without.items():
+        data.notes.append(f"LiDAR mount {data.base_frame!r} -> {frame!r} not from TF ({why}): "
+                          f"the lidar_* parameters are used (--set lidar_offset:=..., lidar_y, lidar_yaw, lidar_upside_down)")
+    if changes:
+        data.notes.append(f"the LiDAR mount changes {changes} times in TF: the map is cleared at each change, as on the node")
+    found = {m.describe() for _, s in data.scans if (m := s.mount) is not None}
+    if found and not changes:
+        data.notes.append(f"LiDAR mount from TF {data.base_frame!r} -> scan frame: {found.pop()}")
+
+
+def _scan_notes(data: BagData) -> list[str]:
+    """Warn of scan limits that make most beams useless (the node treats them the same way)."""
+    notes = []
+    finite = outside = 0
+    for _, scan in data.scans:
+        r = scan.ranges[np.isfinite(scan.ranges)]
+        finite += r.size
+        outside += int(((r < scan.range_min) | (r > scan.range_max)).sum())
+    total = sum(s.ranges.size for _, s in data.scans)
+    if total and finite < 0.5 * total:
+        notes.append(f"{100 * (1 - finite / total):.0f}% of the beams on {data.scan_topic} are NaN or inf "
+                     f"(inf: no return; NaN: ignored)")
+    if finite and outside > 0.5 * finite:
+        s = data.scans[0][1]
+        notes.append(f"{100 * outside / finite:.0f}% of the finite ranges on {data.scan_topic} lie outside "
+                     f"[range_min, range_max] = [{s.range_min:g}, {s.range_max:g}] m: beyond range_max they count "
+                     f"as no return, below range_min as invalid; check the driver's limits")
+    return notes
 
 
 def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str, Any] | None = None,
                goal: np.ndarray | None = None, rate: float | None = None, plan_every: int = 10,
-               max_cycles: int | None = None) -> ReplayResult:
+               max_cycles: int | None = None, inputs: Inputs | None = None) -> ReplayResult:
     """Re-run the navigator on a bag. ``method`` / ``overrides`` change the recorded parameters;
     ``goal`` replaces the recorded one; ``rate`` forces the fixed-rate grid at that rate;
-    ``max_cycles`` stops early."""
-    data = load_bag(path)
+    ``max_cycles`` stops early; ``inputs`` picks topics and frames of someone else's log."""
+    data = load_bag(path, inputs)
     if not data.odom or not data.scans:
-        raise ValueError(f"{path}: replay needs /odom and /scan messages (found {len(data.odom)} and {len(data.scans)})")
+        raise ValueError(f"{path}: replay needs odometry ({data.odom_source}) and scans ({data.scan_topic}) "
+                         f"(found {len(data.odom)} and {len(data.scans)})")
+    if goal is None and not data.configs and not data.cycles and not data.goals:  # not the node's bag
+        x, y, _ = data.odom[0][1]
+        raise ValueError(f"{path}: no goal: the bag is not the controller's own and has no goal on {' or '.join(GOAL_TOPICS)}; "
+                         f"give one with --goal X Y (m, in the odometry frame {data.odom_frame!r}; "
+                         f"the first pose is ({x:.2f}, {y:.2f}))")
     changes = dict(overrides or {})
     if method is not None:
         changes["method"] = method
@@ -170,8 +397,8 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         values = values_at(data.odom[0][0])
         hz = rate or float(values.get("control_rate", 10.0))
         step = int(round(1e9 / hz))
-        end = max(data.odom[-1][0], data.scans[-1][0])
-        schedule = [(t, t, t, None) for t in range(data.odom[0][0], end + 1, step)]
+        gap = max(MIN_GAP_NS, int(2e9 * float(values.get("stale_timeout", 0.5))))
+        schedule = [(t, t, t, None) for t in _grid(data, step, gap)]
         mode = f"grid at {hz:g} Hz"
     schedule = schedule[:max_cycles]
     if not schedule:
@@ -186,6 +413,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     nav.warm_up()
     applied = first_values
     oi = si = 0
+    last_mount: Any = ...  # the mount of the previous scan (...: none yet)
     cycles: list[ReplayCycle] = []
     plans: list[np.ndarray] = []
     for k, (stamp, odom_until, scan_until, fused) in enumerate(schedule):
@@ -205,6 +433,9 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         while si < len(data.scans) and data.scans[si][0] <= scan_until:
             si += 1
         for scan in data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]:
+            if scan[1].mount != last_mount and last_mount is not ...:
+                nav.map.clear()  # what was fused with the previous mount is void (as on the node)
+            last_mount = scan[1].mount
             nav.on_scan(*scan)
         if use_recorded and "prev_v" in data.cycles[k]:
             # the node may have published outside its cycle (watchdog zeros, e-stop, deactivate):
@@ -213,25 +444,49 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         c = nav.cycle(stamp)
         rec_cmd, rec_status = recorded[k] if use_recorded else _nearest_drive(data.drives, stamp, step)
         cycles.append(ReplayCycle(stamp, c.status, c.command, rec_cmd, c.compute_s, c.deadline_miss, c.clearance,
-                                  c.rollouts, c.best_cost, c.goal_distance, rec_status))
+                                  c.rollouts, c.best_cost, c.goal_distance, rec_status, c.scans_fused,
+                                  tuple(dict.fromkeys(c.faults))))
         if c.plan is not None and k % plan_every == 0:
             plans.append(c.plan.states)
     try:
         costmap = nav.map.costmap()
     except RuntimeError:
         costmap = None
+    if not any(c.scans_fused for c in cycles):
+        counts = _fault_counts(cycles, top=1)
+        why = next(iter(counts), "no scan reached a cycle")
+        raise ValueError(f"{path}: no scan on {data.scan_topic} could be used in {len(cycles)} cycles ({why})")
     poses = np.array([p for _, p in data.odom])
     return ReplayResult(Path(path), mode, nav.settings.method, cycles, poses, costmap, plans,
-                        nav.settings.navigator.period)
+                        nav.settings.navigator.period, data.notes)
 
 
-def _mount(tree: TransformTree, base: str, frame: str) -> PlanarMount | None:
+def _grid(data: BagData, step: int, gap: int) -> list[int]:
+    """Cycle times every ``step`` from the first odometry to the last message, except within a
+    silence longer than ``gap`` (a forward time jump, a paused recorder): the grid resumes at the
+    next message, and the navigator sees the gap as one."""
+    stamps = sorted([t for t, _ in data.odom] + [t for t, _ in data.scans])
+    start = data.odom[0][0]
+    stamps = [t for t in stamps if t >= start]
+    out: list[int] = []
+    seg = start
+    for before, after in zip(stamps, stamps[1:] + [None]):
+        if after is None or after - before > gap:
+            out += range(seg, before + 1, step)
+            if after is not None:
+                out.append(min(before + step, after))  # one cycle in the silence: it goes stale
+                seg = after
+    return sorted(set(out))
+
+
+def _mount(tree: TransformTree, base: str, frame: str) -> tuple[PlanarMount | None, str | None]:
+    """The scan frame's planar mount in ``base`` (None and why: the lidar_* parameters)."""
     if not frame:
-        return None
+        return None, "the scans have no header.frame_id"
     try:
-        return planar_mount(tree.lookup(base, frame))
-    except FrameError:
-        return None
+        return planar_mount(tree.lookup(base, frame)), None
+    except FrameError as exc:
+        return None, str(exc)
 
 
 def _goal_at(values: dict, data: BagData, ns: int) -> np.ndarray | None:
