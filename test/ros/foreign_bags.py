@@ -44,6 +44,7 @@ class Spec:
     reverse: bool = False  # angle_increment < 0 (beams listed clockwise)
     range_min: float = 0.1
     range_max: float = 12.0
+    inf_beyond_max: bool = True  # False: far returns keep their range (limits that clip them)
     nan_fraction: float = 0.0  # beams reading NaN (seeded)
     intensities: bool = False
     scan_hz: float = 10.0
@@ -83,7 +84,8 @@ def ranges_at(spec: Spec, pose: np.ndarray) -> np.ndarray:
     mount = spec.planar_mount
     _, _, angles = beam_angles(spec)
     r = raycast(world, np.array(mount.origin(pose)), mount.world_angles(pose[2], angles))
-    r[r > spec.range_max] = np.inf
+    if spec.inf_beyond_max:
+        r[r > spec.range_max] = np.inf
     return r
 
 
@@ -178,25 +180,28 @@ def write_bag(path: Path, spec: Spec) -> Path:
             ns += int(round(spec.stamp_jump[1] * 1e9))
         return ns
 
+    def logged(t: float) -> int:  # the recorder's clock never jumps
+        return T0_NS + int(round(t * 1e9)) + lat
+
     events: list[tuple[int, int, str, str, object]] = []  # (log ns, order, topic, type, message)
     if spec.mount_topic == "/tf_static":
         t = out.transform(stamp(0.0), spec.base_frame, spec.laser_frame, (mx, my, 0.2), mount_q)
-        events.append((stamp(0.0), 0, "/tf_static", tf_type, out.tf(tf_type, [t])))
+        events.append((logged(0.0) - lat, 0, "/tf_static", tf_type, out.tf(tf_type, [t])))
     if spec.goal is not None:
         g = out.pose_stamped(stamp(0.0), spec.goal_frame, *spec.goal)
-        events.append((stamp(0.0) + lat, 1, spec.goal_topic, "geometry_msgs/msg/PoseStamped", g))
+        events.append((logged(0.0), 1, spec.goal_topic, "geometry_msgs/msg/PoseStamped", g))
     amin, inc, _ = beam_angles(spec)
     n_odom = int(spec.duration * spec.odom_hz) + 1
     for k in range(n_odom):
         t = k / spec.odom_hz
         ns, pose = stamp(t), pose_at(spec, t)
         if spec.odom_topic is not None:
-            events.append((ns + lat, 2, spec.odom_topic, "nav_msgs/msg/Odometry",
+            events.append((logged(t), 2, spec.odom_topic, "nav_msgs/msg/Odometry",
                            out.odometry(ns, spec.odom_frame, spec.base_frame, pose, spec.speed)))
         if spec.odom_on_tf:
             tr = out.transform(ns, spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
                                quaternion_of(yaw=float(pose[2])))
-            events.append((ns + lat, 3, "/tf", tf_type, out.tf(tf_type, [tr])))
+            events.append((logged(t), 3, "/tf", tf_type, out.tf(tf_type, [tr])))
     n_scan = int(spec.duration * spec.scan_hz) + 1
     for k in range(n_scan):
         t = k / spec.scan_hz
@@ -206,11 +211,11 @@ def write_bag(path: Path, spec: Spec) -> Path:
             ranges[rng.random(ranges.size) < spec.nan_fraction] = np.nan
         inten = rng.uniform(0, 1000, ranges.size) if spec.intensities else np.zeros(0)
         for topic in (spec.scan_topic, *spec.extra_scan_topics):
-            events.append((ns + lat, 4, topic, "sensor_msgs/msg/LaserScan",
+            events.append((logged(t), 4, topic, "sensor_msgs/msg/LaserScan",
                            out.scan(ns, spec.laser_frame, amin, inc, ranges, spec, inten)))
         if spec.mount_topic == "/tf":  # a static_transform_publisher of ROS 1 repeats it on /tf
             tr = out.transform(ns, spec.base_frame, spec.laser_frame, (mx, my, 0.2), mount_q)
-            events.append((ns + lat - 1, 3, "/tf", tf_type, out.tf(tf_type, [tr])))
+            events.append((logged(t) - 1, 3, "/tf", tf_type, out.tf(tf_type, [tr])))
     for topic, msgtype, log_ns, msg in spec.extra:
         events.append((log_ns, 9, topic, msgtype, msg))
     for log_ns, _, topic, msgtype, msg in sorted(events, key=lambda e: (e[0], e[1])):

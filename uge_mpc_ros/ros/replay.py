@@ -32,7 +32,7 @@ from ..frames import FrameError, PlanarMount, TransformTree, planar_mount
 from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, Scan
 from . import conversions as cv
-from .bag import bag_topics, read_messages
+from .bag import BagError, bag_topics, read_messages
 from .params import default_values, goal_from_values, settings_from_values
 
 _OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
@@ -168,12 +168,20 @@ def choose_topic(topics: dict[str, tuple[str, int]], wanted: str | None, default
 
 
 def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
-    inputs = inputs or Inputs()
+    try:
+        return _load_bag(path, inputs or Inputs())
+    except BagError:
+        raise
+    except ValueError as exc:  # one line that names the bag
+        raise ValueError(f"{path}: {exc}") from exc
+
+
+def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     data = BagData()
     topics = bag_topics(path)
     scan_topic, note = choose_topic(topics, inputs.scan_topic, "/scan", SCAN_TYPE, "--scan-topic")
     if scan_topic is None:
-        raise ValueError(f"{path}: no {SCAN_TYPE} topic with messages (topics: {', '.join(sorted(topics)) or 'none'})")
+        raise ValueError(f"no {SCAN_TYPE} topic with messages (topics: {', '.join(sorted(topics)) or 'none'})")
     data.notes += [f"scan topic {note}"] if note else []
     odom_topic, note = choose_topic(topics, inputs.odom_topic, "/odom", ODOM_TYPE, "--odom-topic")
     data.notes += [f"odometry topic {note}"] if note else []
@@ -184,10 +192,12 @@ def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
     events: list[tuple[int, int, str, Any]] = []  # (log ns, order, kind, payload): /tf, scans, goals
     odom_msgs: list[tuple[int, np.ndarray, str, str]] = []  # (stamp, pose, frame, child)
     last: dict[str, int] = {}
+    first_log: int | None = None
     for m in read_messages(path, wanted):
+        first_log = m.log_ns if first_log is None else first_log
         if m.topic in (scan_topic, odom_topic):
             ns = cv.stamp_ns(m.msg.header.stamp)
-            _check_monotonic(m.topic, last, ns, m.log_ns)
+            _check_monotonic(m.topic, last, ns, m.log_ns - first_log)
         if m.topic == odom_topic:
             odom_msgs.append((ns, cv.pose_of_odom(m.msg), m.msg.header.frame_id, m.msg.child_frame_id))
         elif m.topic == scan_topic:
@@ -231,7 +241,7 @@ def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
         chain = _chain(edges, data.base_frame, data.odom_frame)
         if chain is None:
             frames = sorted(set(edges) | set(edges.values()))
-            raise ValueError(f"{path}: no odometry: no {ODOM_TYPE} topic, and TF has no chain "
+            raise ValueError(f"no odometry: no {ODOM_TYPE} topic, and TF has no chain "
                              f"{data.odom_frame!r} -> {data.base_frame!r} (frames: {', '.join(frames) or 'none'}); "
                              f"name them with --odom-topic, or --odom-frame / --base-frame")
         data.odom_source = f"/tf {data.odom_frame} -> {data.base_frame}"
@@ -239,7 +249,7 @@ def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
 
     _replay_tf(data, statics, events, chain)
     if odom_topic is None and not data.odom:
-        raise ValueError(f"{path}: no odometry: {data.odom_frame!r} -> {data.base_frame!r} is never on /tf "
+        raise ValueError(f"no odometry: {data.odom_frame!r} -> {data.base_frame!r} is never on /tf "
                          f"(only in /tf_static)")
     for items in (data.odom, data.scans, data.configs, data.drives):
         items.sort(key=lambda item: item[0])
@@ -248,12 +258,12 @@ def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
     return data
 
 
-def _check_monotonic(topic: str, last: dict[str, int], ns: int, log_ns: int) -> None:
+def _check_monotonic(topic: str, last: dict[str, int], ns: int, offset_ns: int) -> None:
     """A stamp far behind the newest one of its topic: the log was restarted or looped (sim time),
     and sorting by stamp would interleave two runs."""
     newest = last.get(topic)
     if newest is not None and ns < newest - MAX_BACKWARD_NS:
-        raise ValueError(f"stamps on {topic} jump back by {(newest - ns) * 1e-9:.3f} s (at log time {log_ns * 1e-9:.3f} s): "
+        raise ValueError(f"stamps on {topic} jump back by {(newest - ns) * 1e-9:.3f} s ({offset_ns * 1e-9:.3f} s into the bag): "
                          f"a restarted or looped recording; replay needs stamps that move forward")
     last[topic] = ns if newest is None else max(newest, ns)
 
@@ -352,9 +362,9 @@ def _scan_notes(data: BagData) -> list[str]:
         finite += r.size
         outside += int(((r < scan.range_min) | (r > scan.range_max)).sum())
     total = sum(s.ranges.size for _, s in data.scans)
-    if total and finite < 0.5 * total:
-        notes.append(f"{100 * (1 - finite / total):.0f}% of the beams on {data.scan_topic} are NaN or inf "
-                     f"(inf: no return; NaN: ignored)")
+    nan = sum(int(np.isnan(s.ranges).sum()) for _, s in data.scans)
+    if total and nan > 0.1 * total:
+        notes.append(f"{100 * nan / total:.0f}% of the beams on {data.scan_topic} are NaN: ignored, as on the node")
     if finite and outside > 0.5 * finite:
         s = data.scans[0][1]
         notes.append(f"{100 * outside / finite:.0f}% of the finite ranges on {data.scan_topic} lie outside "
@@ -375,9 +385,10 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
                          f"(found {len(data.odom)} and {len(data.scans)})")
     if goal is None and not data.configs and not data.cycles and not data.goals:  # not the node's bag
         x, y, _ = data.odom[0][1]
-        raise ValueError(f"{path}: no goal: the bag is not the controller's own and has no goal on {' or '.join(GOAL_TOPICS)}; "
-                         f"give one with --goal X Y (m, in the odometry frame {data.odom_frame!r}; "
-                         f"the first pose is ({x:.2f}, {y:.2f}))")
+        refused = "".join(f" ({n})" for n in data.notes if n.startswith("goal "))
+        raise ValueError(f"{path}: no goal: the bag is not the controller's own and has no usable goal on "
+                         f"{' or '.join(GOAL_TOPICS)}{refused}; give one with --goal X Y (m, in the odometry frame "
+                         f"{data.odom_frame!r}; the first pose is ({x:.2f}, {y:.2f}))")
     changes = dict(overrides or {})
     if method is not None:
         changes["method"] = method

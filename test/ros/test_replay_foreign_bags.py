@@ -1,0 +1,297 @@
+"""Replay of 2D-LiDAR logs recorded by other people: ROS 1 .bag files, other topic names, no
+odometry topic, the mount on /tf, odd scans, time jumps, no goal, damaged files. Every bag is
+written here (foreign_bags.py: a truck driving past one post, exact ranges); each case gives a
+correct replay (the post mapped where it stands in the odometry frame, finite commands within
+the limits) or one error line and exit 2."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from foreign_bags import POST, Spec, bag_path, cell_occupied, pose_at, write_bag
+from rosbags.rosbag1 import Writer as Writer1
+from rosbags.typesys import Stores, get_typestore
+
+from uge_mpc_ros.cli import main as cli_main
+from uge_mpc_ros.ros import conversions as cv
+from uge_mpc_ros.ros.bag import read_messages, typestore
+from uge_mpc_ros.ros.params import default_values, settings_from_values
+from uge_mpc_ros.ros.replay import Inputs, load_bag, replay_bag
+
+VEHICLE = settings_from_values(default_values()).vehicle
+GOAL = np.array([8.0, 4.5])
+
+
+def _bag(tmp_path, name="log", **kw) -> object:
+    spec = Spec(**kw)
+    return write_bag(bag_path(tmp_path, spec, name), spec)
+
+
+def _sound(result) -> None:
+    """A replay that drove, with finite commands within the vehicle's limits."""
+    cmds = np.array([c.command for c in result.cycles])
+    assert np.isfinite(cmds).all()
+    assert (cmds[:, 0] >= VEHICLE.v_min - 1e-9).all() and (cmds[:, 0] <= VEHICLE.v_max + 1e-9).all()
+    assert (np.abs(cmds[:, 1]) <= VEHICLE.max_steer + 1e-9).all()
+    assert any(c.status == "driving" for c in result.cycles)
+
+
+def _post_mapped(result) -> bool:
+    return cell_occupied(result.costmap, POST[0] - POST[2], POST[1])  # the face the truck sees
+
+
+def _cli(capsys, *argv) -> tuple[int, str, str]:
+    code = cli_main(["replay", *map(str, argv)])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def _one_error_line(code: int, err: str, *words: str) -> None:
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("uge-mpc replay: error:"), err
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+
+
+# -- ROS 1 ----------------------------------------------------------------------------------------
+def test_a_ros1_bag_replays_exactly_as_the_same_log_in_rosbag2(tmp_path):
+    ros1 = _bag(tmp_path, fmt="ros1")
+    ros2 = _bag(tmp_path, fmt="mcap")
+    a, b = load_bag(ros1), load_bag(ros2)
+    assert [t for t, _ in a.scans] == [t for t, _ in b.scans] and len(a.scans) == 31
+    assert np.array_equal(a.scans[3][1].ranges, b.scans[3][1].ranges)
+    assert np.array_equal([p for _, p in a.odom], [p for _, p in b.odom])
+    assert np.allclose(a.odom[20][1], pose_at(Spec(), 1.0))  # ROS 1 time: sec + nsec read right
+    ra, rb = replay_bag(ros1), replay_bag(ros2)
+    assert [c.status for c in ra.cycles] == [c.status for c in rb.cycles]
+    assert np.array_equal([c.command for c in ra.cycles], [c.command for c in rb.cycles])
+    _sound(ra)
+    assert _post_mapped(ra)
+
+
+def test_ros1_old_tf_message_type_gives_odometry_and_mount(tmp_path):
+    bag = _bag(tmp_path, tf_type="tf/msg/tfMessage", odom_topic=None, odom_on_tf=True, mount_topic="/tf")
+    data = load_bag(bag)
+    assert data.odom_source == "/tf odom -> base_link"
+    assert data.scans[0][1].mount.x == pytest.approx(0.3)
+    result = replay_bag(bag)
+    _sound(result)
+    assert _post_mapped(result)
+
+
+def test_ros1_messages_reach_the_dds_player_as_cdr(tmp_path):
+    bag = _bag(tmp_path, fmt="ros1", duration=0.5)
+    raw = next(m for m in read_messages(bag, ["/scan"], decode=False))
+    assert raw.msgtype == "sensor_msgs/msg/LaserScan"
+    msg = typestore().deserialize_cdr(raw.msg, raw.msgtype)
+    assert msg.header.frame_id == "laser" and len(msg.ranges) == 360
+
+
+def test_a_truncated_or_garbage_ros1_bag_is_refused_in_one_line(tmp_path, capsys):
+    good = _bag(tmp_path, fmt="ros1")
+    data = good.read_bytes()
+    for name, content in (("half.bag", data[: len(data) // 2]), ("head.bag", data[:100]),
+                          ("garbage.bag", bytes(np.random.default_rng(3).integers(0, 256, 5000, dtype=np.uint8))),
+                          ("empty.bag", b"")):
+        path = tmp_path / name
+        path.write_bytes(content)
+        code, _, err = _cli(capsys, path, "--out", tmp_path / "out")
+        _one_error_line(code, err, name)
+        assert not (tmp_path / "out" / "summary.json").exists()
+
+
+def test_a_ros1_type_with_another_definition_is_refused(tmp_path, capsys):
+    store = get_typestore(Stores.ROS1_NOETIC)
+    path = tmp_path / "custom.bag"
+    writer = Writer1(path)
+    writer.open()
+    conn = writer.add_connection("/scan", "sensor_msgs/msg/LaserScan", msgdef="float32[] ranges\n",
+                                 md5sum="0" * 32)
+    writer.write(conn, 1, b"\x00\x00\x00\x00")
+    writer.add_connection("/odom", "nav_msgs/msg/Odometry", typestore=store)
+    writer.close()
+    code, _, err = _cli(capsys, path)
+    _one_error_line(code, err, "/scan", "other than ROS 1 Noetic's")
+
+
+# -- topics ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("topic", ["/base_scan", "/laser/scan"])
+def test_the_only_laserscan_topic_is_used_and_named(tmp_path, topic):
+    result = replay_bag(_bag(tmp_path, fmt="mcap", scan_topic=topic, duration=2.0))
+    assert any(n.startswith(f"scan topic {topic}") for n in result.notes)
+    _sound(result)
+    assert _post_mapped(result)
+
+
+def test_two_scan_topics_need_a_choice(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="mcap", scan_topic="/front/scan", extra_scan_topics=("/rear/scan",), duration=2.0)
+    code, _, err = _cli(capsys, bag)
+    _one_error_line(code, err, "/front/scan", "/rear/scan", "--scan-topic")
+    code, out, _ = _cli(capsys, bag, "--scan-topic", "/rear/scan", "--out", tmp_path / "out")
+    assert code == 0 and "scans fused" in out
+    code, _, err = _cli(capsys, bag, "--scan-topic", "/nope")
+    _one_error_line(code, err, "--scan-topic /nope", "/front/scan")
+    code, _, err = _cli(capsys, bag, "--scan-topic", "/rear/scan", "--odom-topic", "/front/scan")
+    _one_error_line(code, err, "not nav_msgs/msg/Odometry")
+
+
+def test_another_odometry_topic_name_is_used(tmp_path):
+    result = replay_bag(_bag(tmp_path, fmt="ros1", odom_topic="/wheel/odometry", duration=2.0))
+    assert any("/wheel/odometry" in n for n in result.notes)
+    _sound(result)
+
+
+def test_odometry_from_tf_is_the_odometry_topics_pose(tmp_path):
+    tf = load_bag(_bag(tmp_path, "tf", fmt="mcap", odom_topic=None, odom_on_tf=True))
+    topic = load_bag(_bag(tmp_path, "topic", fmt="mcap"))
+    assert tf.odom_source == "/tf odom -> base_link" and len(tf.odom) == len(topic.odom) == 61
+    assert [t for t, _ in tf.odom] == [t for t, _ in topic.odom]
+    assert np.allclose([p for _, p in tf.odom], [p for _, p in topic.odom], atol=1e-9)
+    result = replay_bag(tmp_path / "tf")
+    _sound(result)
+    assert _post_mapped(result)
+
+
+def test_odometry_from_tf_of_a_base_footprint_robot(tmp_path):
+    """odom -> base_footprint on /tf and the LiDAR on base_footprint: no base_link at all."""
+    bag = _bag(tmp_path, fmt="mcap", odom_topic=None, odom_on_tf=True, base_frame="base_footprint")
+    data = load_bag(bag)
+    assert data.base_frame == "base_footprint"
+    result = replay_bag(bag)
+    assert _post_mapped(result)
+
+
+def test_no_odometry_at_all_is_one_error(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="mcap", odom_topic=None, duration=1.0)
+    code, _, err = _cli(capsys, bag)
+    _one_error_line(code, err, "no odometry", "'odom' -> 'base_link'", "--odom-topic")
+    bag = _bag(tmp_path, "tf", fmt="mcap", odom_topic=None, odom_on_tf=True, duration=1.0)
+    code, _, err = _cli(capsys, bag, "--odom-frame", "map")
+    _one_error_line(code, err, "'map' -> 'base_link'", "frames: base_link, laser, odom")
+
+
+# -- the LiDAR mount ------------------------------------------------------------------------------
+def test_a_mount_on_dynamic_tf_is_used_and_mapped_in_the_right_place(tmp_path):
+    """A ROS 1 static_transform_publisher repeats base_link -> laser on /tf: turned round here."""
+    turned = (0.3, 0.1, math.pi, False)
+    ok = replay_bag(_bag(tmp_path, "tf", mount=turned, mount_topic="/tf"))
+    assert abs(abs(load_bag(tmp_path / "tf.bag").scans[0][1].mount.yaw) - math.pi) < 1e-9
+    _sound(ok)
+    assert _post_mapped(ok)
+    assert not any("changes" in n for n in ok.notes)
+    # without any TF the lidar_* parameters (facing forward) put the post behind the truck
+    blind = replay_bag(_bag(tmp_path, "none", mount=turned, mount_topic=None))
+    assert any("lidar_* parameters" in n for n in blind.notes)
+    assert not _post_mapped(blind)
+
+
+def test_an_upside_down_mount_from_tf_maps_the_post(tmp_path):
+    result = replay_bag(_bag(tmp_path, fmt="mcap", mount=(0.3, -0.1, 0.4, True)))
+    assert load_bag(tmp_path / "log").scans[0][1].mount.mirrored
+    assert _post_mapped(result)
+
+
+# -- the scans ------------------------------------------------------------------------------------
+def test_negative_angle_increment_maps_like_the_same_beams_listed_forward(tmp_path):
+    fwd = replay_bag(_bag(tmp_path, "fwd", fmt="mcap"))
+    rev = replay_bag(_bag(tmp_path, "rev", fmt="mcap", reverse=True))
+    assert np.array_equal(fwd.costmap.occupied, rev.costmap.occupied) and _post_mapped(rev)
+    assert np.array_equal([c.command for c in fwd.cycles], [c.command for c in rev.cycles])
+
+
+def test_the_node_fuses_a_scan_with_negative_angle_increment(in_process_controller):
+    """The node's own path (LaserScan message -> _on_scan -> the navigator's map)."""
+    from uge_mpc_ros.lidar import LidarConfig
+
+    node = in_process_controller
+    nav = node.navigator
+    config = LidarConfig(num_beams=360, mount_x=0.0)
+    beams = 2 * math.pi / 360
+    ranges = np.full(360, np.inf)
+    ranges[60:121] = 2.0  # listed clockwise from +pi: beams 60..120 are an arc round +pi/2 (left)
+    msg = cv.scan_msg(ranges, config, 10_000_000, frame="")
+    msg.angle_min, msg.angle_increment = math.pi - beams, -beams
+    msg.angle_max = msg.angle_min + 359 * msg.angle_increment
+    for k in range(3):
+        node._on_odom(cv.odom_msg(np.zeros(3), 0.0, 0.0, k * 10_000_000))
+    node._on_scan(msg)
+    nav.cycle(30_000_000)
+    assert nav.fusion.refused == 0 and nav.last_scan_ns == 10_000_000
+    cm = nav.map.costmap()
+    offset = nav.settings.navigator.lidar_mount
+    assert cell_occupied(cm, offset.x, 2.0 + offset.y, radius=0.05)  # left of the truck
+    assert not cell_occupied(cm, offset.x, -2.0 + offset.y, radius=0.3)  # not mirrored to the right
+
+
+@pytest.mark.parametrize("kw", [dict(nan_fraction=0.3), dict(intensities=True, beams=1440), dict(scan_hz=5.0),
+                                dict(scan_hz=40.0)], ids=["nan", "1440_intensities", "5hz", "40hz"])
+def test_odd_but_valid_scans_replay(tmp_path, kw):
+    result = replay_bag(_bag(tmp_path, fmt="ros1", **kw))
+    _sound(result)
+    assert _post_mapped(result)
+    assert result.summary()["scans_fused"] >= 0.9 * 3 * kw.get("scan_hz", 10.0)
+
+
+def test_scans_that_teach_nothing_are_one_error(tmp_path, capsys):
+    code, _, err = _cli(capsys, _bag(tmp_path, "nan", fmt="mcap", nan_fraction=1.0, duration=1.0))
+    _one_error_line(code, err, "no scan on /scan could be used", "without a valid beam")
+    code, _, err = _cli(capsys, _bag(tmp_path, "lim", fmt="mcap", range_min=5.0, range_max=5.0, duration=1.0))
+    _one_error_line(code, err, "no scan on /scan could be used", "range limits")
+
+
+def test_limits_that_clip_every_range_are_reported(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="mcap", range_max=0.5, inf_beyond_max=False, duration=2.0)
+    code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out")
+    assert code == 0 and "100% of the finite ranges on /scan lie outside [range_min, range_max] = [0.1, 0.5]" in out
+
+
+# -- time -----------------------------------------------------------------------------------------
+def test_a_forward_time_jump_is_skipped_not_cycled_through(tmp_path):
+    result = replay_bag(_bag(tmp_path, fmt="mcap", stamp_jump=(1.5, 600.0)))
+    stamps = np.array([c.stamp_ns for c in result.cycles])
+    assert len(stamps) <= 33  # 31 ticks of data and one in the silence, not 6000
+    assert np.diff(stamps).max() > 590e9
+    _sound(result)
+
+
+def test_a_backward_time_jump_is_one_error(tmp_path, capsys):
+    code, _, err = _cli(capsys, _bag(tmp_path, fmt="ros1", stamp_jump=(1.5, -30.0)))
+    _one_error_line(code, err, "jump back by 29.9", "1.5")
+
+
+# -- the goal -------------------------------------------------------------------------------------
+def test_no_goal_is_one_error_and_goal_replaces_it(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="ros1", goal=None, duration=2.0)
+    code, _, err = _cli(capsys, bag)
+    _one_error_line(code, err, "no goal", "--goal X Y", "(1.00, 2.00)")
+    code, out, _ = _cli(capsys, bag, "--goal", 8, 4.5, "--out", tmp_path / "out")
+    assert code == 0 and "driving" in out
+
+
+def test_a_goal_in_another_frame_is_transformed_or_refused(tmp_path, capsys):
+    from foreign_bags import _Out
+
+    bag = _bag(tmp_path, "refused", fmt="mcap", goal_frame="map", goal_topic="/move_base_simple/goal", duration=1.0)
+    code, _, err = _cli(capsys, bag)
+    _one_error_line(code, err, "no goal", "in frame 'map' refused")
+    # map -> odom: odom's origin is 2 m east of map's; the goal (8, 4.5) in map is (6, 4.5) in odom
+    out = _Out(tmp_path / "unused", "mcap")
+    tf = out.tf("tf2_msgs/msg/TFMessage", [out.transform(0, "map", "odom", (2.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))])
+    out.close()
+    spec = Spec(fmt="mcap", goal_frame="map", duration=1.0, extra=[("/tf_static", "tf2_msgs/msg/TFMessage", 1, tf)])
+    data = load_bag(write_bag(tmp_path / "moved", spec))
+    assert np.allclose(data.goals[0][1], [6.0, 4.5])
+    assert any("is (6.00, 4.50) in 'odom'" in n for n in data.notes)
+
+
+def test_inputs_select_frames_explicitly(tmp_path):
+    bag = _bag(tmp_path, fmt="mcap", odom_topic=None, odom_on_tf=True, odom_frame="world", base_frame="chassis",
+               goal_frame="world", duration=2.0)
+    with pytest.raises(ValueError, match="no odometry"):
+        load_bag(bag)
+    data = load_bag(bag, Inputs(odom_frame="world", base_frame="chassis"))
+    assert data.odom_source == "/tf world -> chassis" and data.scans[0][1].mount is not None
+    _sound(replay_bag(bag, inputs=Inputs(odom_frame="world", base_frame="chassis")))
