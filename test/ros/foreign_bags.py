@@ -56,6 +56,8 @@ class Spec:
     goal_topic: str = "/goal_pose"
     goal_frame: str = "odom"
     stamp_jump: tuple[float, float] | None = None  # (at s, by s): every stamp from then on shifted
+    stamp_origin_ns: int = T0_NS  # the stamps' clock at the start (sim time: near 0), log time is T0_NS
+    compression: str | None = None  # ROS 1 chunk compression: "bz2" or "lz4"
     seed: int = 7
     extra: list = field(default_factory=list)  # (topic, msgtype, log_ns, message) written as well
 
@@ -92,7 +94,7 @@ def ranges_at(spec: Spec, pose: np.ndarray) -> np.ndarray:
 class _Out:
     """One writer for both bag formats; messages are rosbags dataclasses of the matching store."""
 
-    def __init__(self, path: Path, fmt: str) -> None:
+    def __init__(self, path: Path, fmt: str, compression: str | None = None) -> None:
         self.ros1 = fmt == "ros1"
         self.store = get_typestore(Stores.ROS1_NOETIC if self.ros1 else Stores.ROS2_JAZZY)
         if self.ros1:  # Noetic's store has neither tf message; both are this one line
@@ -100,6 +102,8 @@ class _Out:
                                  **get_types_from_msg(_TF_MSG, "tf/msg/tfMessage")})
         if self.ros1:
             self.writer = Writer1(path)
+            if compression:
+                self.writer.set_compression(getattr(Writer1.CompressionFormat, compression.upper()))
         else:
             plugin = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}[fmt]
             self.writer = Writer2(path, version=9, storage_plugin=plugin)
@@ -168,14 +172,14 @@ class _Out:
 def write_bag(path: Path, spec: Spec) -> Path:
     """Write the bag of ``spec`` at ``path`` (a .bag file for ROS 1, else a rosbag2 folder)."""
     rng = np.random.default_rng(spec.seed)
-    out = _Out(path, spec.fmt)
+    out = _Out(path, spec.fmt, spec.compression)
     tf_type = spec.tf_type if out.ros1 else "tf2_msgs/msg/TFMessage"
     mx, my, myaw, upside = spec.mount
     mount_q = quaternion_of(roll=math.pi if upside else 0.0, yaw=myaw)
     lat = 5_000_000  # the recorder got each message 5 ms after its stamp
 
     def stamp(t: float) -> int:
-        ns = T0_NS + int(round(t * 1e9))
+        ns = spec.stamp_origin_ns + int(round(t * 1e9))
         if spec.stamp_jump is not None and t >= spec.stamp_jump[0]:
             ns += int(round(spec.stamp_jump[1] * 1e9))
         return ns

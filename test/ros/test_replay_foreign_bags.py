@@ -295,3 +295,74 @@ def test_inputs_select_frames_explicitly(tmp_path):
     data = load_bag(bag, Inputs(odom_frame="world", base_frame="chassis"))
     assert data.odom_source == "/tf world -> chassis" and data.scans[0][1].mount is not None
     _sound(replay_bag(bag, inputs=Inputs(odom_frame="world", base_frame="chassis")))
+
+
+# -- habits of older or other logs ----------------------------------------------------------------
+@pytest.mark.parametrize("compression", ["bz2", "lz4"])
+def test_a_compressed_ros1_bag_replays(tmp_path, compression):
+    result = replay_bag(_bag(tmp_path, compression=compression, duration=2.0))
+    _sound(result)
+    assert _post_mapped(result)
+
+
+def test_frame_names_with_a_leading_slash_as_in_ros1_logs(tmp_path):
+    bag = _bag(tmp_path, odom_topic=None, odom_on_tf=True, odom_frame="/odom", base_frame="/base_link",
+               laser_frame="/laser", goal_frame="/odom", mount=(0.3, 0.1, math.pi, False), duration=2.0)
+    data = load_bag(bag)
+    assert data.odom_source == "/tf odom -> base_link" and abs(abs(data.scans[0][1].mount.yaw) - math.pi) < 1e-9
+    assert _post_mapped(replay_bag(bag))
+
+
+def test_a_log_on_sim_time_takes_its_goal_and_drives(tmp_path):
+    """Stamps from a simulator's clock (near 0), log times from the wall clock."""
+    bag = _bag(tmp_path, fmt="mcap", stamp_origin_ns=12_000_000_000, duration=2.0)
+    data = load_bag(bag)
+    assert data.scans[0][0] == 12_000_000_000
+    assert abs(data.goals[0][0] - 12_000_000_000) < 10_000_000  # timed on the stamps' clock
+    result = replay_bag(bag)
+    assert result.cycles[0].status == "driving"
+    _sound(result)
+
+
+def test_an_own_topic_name_of_another_type_is_ignored_with_a_note(tmp_path):
+    """A foreign /drive (here a Float64) must not stop the replay of its scans."""
+    from foreign_bags import _Out
+
+    out = _Out(tmp_path / "unused", "ros1")
+    f = out.t("std_msgs/msg/Float64")(data=1.0)
+    out.close()
+    spec = Spec(duration=2.0, extra=[("/drive", "std_msgs/msg/Float64", 1_700_000_000_000_000_000 + k, f)
+                                     for k in range(3)])
+    result = replay_bag(write_bag(tmp_path / "drive.bag", spec))
+    assert any(n.startswith("/drive ignored: type std_msgs/msg/Float64") for n in result.notes)
+    _sound(result)
+
+
+def test_an_unfinished_ros1_recording_is_refused_in_one_line(tmp_path, capsys):
+    data = _bag(tmp_path, duration=1.0).read_bytes()
+    path = tmp_path / "log_2024.bag.active"
+    path.write_bytes(data[: len(data) - 600])  # the recorder died before it wrote the index
+    code, _, err = _cli(capsys, path)
+    _one_error_line(code, err, "log_2024.bag.active", "cannot be read")
+
+
+def test_bit_flips_in_a_ros1_bag_give_a_replay_or_one_error_line(tmp_path, capsys):
+    """ROS 1 bags carry no checksum: a flipped byte may decode to other values (then the replay
+    must stay sound) or break a record (then one error line, exit 2), never a traceback."""
+    data = _bag(tmp_path, duration=1.0).read_bytes()
+    rng = np.random.default_rng(11)
+    outcomes = set()
+    for trial in range(10):
+        broken = bytearray(data)
+        for i in rng.integers(len(data) // 10, len(data) - len(data) // 10, 20):
+            broken[i] ^= 0xFF
+        path = tmp_path / f"flipped_{trial}.bag"
+        path.write_bytes(bytes(broken))
+        code, out, err = _cli(capsys, path, "--goal", 8, 4.5, "--out", tmp_path / f"out_{trial}")
+        if code == 0:
+            summary = (tmp_path / f"out_{trial}" / "cycles.csv").read_text().splitlines()[1:]
+            assert all(np.isfinite(float(row.split(",")[2])) for row in summary)  # v
+        else:
+            _one_error_line(code, err, f"flipped_{trial}.bag")
+        outcomes.add(code)
+    assert outcomes == {0, 2}  # both kinds happened: the test exercised both paths

@@ -124,14 +124,25 @@ class BagError(ValueError):
     """A bag that cannot be read (corrupt, truncated, unknown type): names the file and the problem."""
 
 
-# What a damaged bag raises inside rosbags / sqlite / the CDR decoder.
+# What a damaged bag raises inside rosbags / sqlite / the CDR decoder (rosbags' ROS 1 reader
+# checks its records with assert; lz4 raises RuntimeError). Only the reading is inside the try.
 _READ_ERRORS = (ReaderError, Reader1Error, SerdeError, TypesysError, sqlite3.Error, struct.error, KeyError,
-                IndexError, ValueError, OSError)
+                IndexError, ValueError, OSError, EOFError, AssertionError, RuntimeError)
+
+
+def _unreadable(path: str | Path, exc: Exception) -> BagError:
+    hint = ""
+    if is_ros1(path) and isinstance(exc, Reader1Error) and "index" in str(exc):
+        hint = "; a ROS 1 bag cut short (recorder killed, copy incomplete) may be repaired with `rosbag reindex`"
+    what = str(exc) or "a record fails the reader's consistency check"
+    return BagError(f"bag {path}: cannot be read ({type(exc).__name__}: {what}){hint}")
 
 
 def is_ros1(path: str | Path) -> bool:
-    """A ROS 1 bag is one file ending in .bag (rosbag2 is a folder, a .mcap or a .db3)."""
-    return Path(path).suffix == ".bag"
+    """A ROS 1 bag is one file ending in .bag (rosbag2 is a folder, a .mcap or a .db3); a
+    .bag.active is one whose recorder died (rosbags then says it needs ``rosbag reindex``)."""
+    name = Path(path).name
+    return name.endswith(".bag") or name.endswith(".bag.active")
 
 
 def open_reader(path: str | Path):
@@ -175,7 +186,7 @@ def read_messages(path: str | Path, topics: Iterable[str] | None = None, decode:
     except (BagError, FileNotFoundError):  # a missing bag names itself already
         raise
     except _READ_ERRORS as exc:
-        raise BagError(f"bag {path}: cannot be read ({type(exc).__name__}: {exc})") from exc
+        raise _unreadable(path, exc) from exc
 
 
 def _read_messages(path: str | Path, topics: Iterable[str] | None, decode: bool) -> Iterator[BagMessage]:
@@ -211,7 +222,7 @@ def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
     except FileNotFoundError:
         raise
     except _READ_ERRORS as exc:
-        raise BagError(f"bag {path}: cannot be read ({type(exc).__name__}: {exc})") from exc
+        raise _unreadable(path, exc) from exc
 
 
 # -- recording ------------------------------------------------------------------------------------

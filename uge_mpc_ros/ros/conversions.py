@@ -84,7 +84,8 @@ def scan_of_msg(msg: Any) -> Scan:
     an inverted sensor) is the same set of beams listed the other way round: reversed here, so
     the map, which needs increasing angles, fuses it instead of refusing it. Intensities are
     not used."""
-    ranges = np.asarray(msg.ranges, dtype=float)
+    with np.errstate(invalid="ignore"):  # any NaN payload becomes NaN (an ignored beam), silently
+        ranges = np.asarray(msg.ranges, dtype=float)
     amin, inc, amax = float(msg.angle_min), float(msg.angle_increment), float(msg.angle_max)
     if inc < 0 and math.isfinite(inc) and math.isfinite(amin) and ranges.size:
         first = amin + inc * (ranges.size - 1)  # the last beam listed is the most clockwise

@@ -32,7 +32,7 @@ from ..frames import FrameError, PlanarMount, TransformTree, planar_mount
 from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, Scan
 from . import conversions as cv
-from .bag import BagError, bag_topics, read_messages
+from .bag import TOPICS, BagError, bag_topics, read_messages
 from .params import default_values, goal_from_values, settings_from_values
 
 _OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
@@ -186,7 +186,9 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     odom_topic, note = choose_topic(topics, inputs.odom_topic, "/odom", ODOM_TYPE, "--odom-topic")
     data.notes += [f"odometry topic {note}"] if note else []
     goal_topics = [t for t in GOAL_TOPICS if topics.get(t, ("", 0))[0] == GOAL_TYPE]
-    wanted = {scan_topic, *goal_topics, *(t for t in _OWN if t in topics), *([odom_topic] if odom_topic else [])}
+    own = [t for t in _OWN if t in topics and topics[t][0] == TOPICS[t]]
+    data.notes += [f"{t} ignored: type {topics[t][0]}, not {TOPICS[t]}" for t in _OWN if t in topics and t not in own]
+    wanted = {scan_topic, *goal_topics, *own, *([odom_topic] if odom_topic else [])}
 
     statics: list[tuple] = []  # transforms of /tf_static: (parent, child, xyz, q, stamp)
     events: list[tuple[int, int, str, Any]] = []  # (log ns, order, kind, payload): /tf, scans, goals
