@@ -366,3 +366,15 @@ def test_bit_flips_in_a_ros1_bag_give_a_replay_or_one_error_line(tmp_path, capsy
             _one_error_line(code, err, f"flipped_{trial}.bag")
         outcomes.add(code)
     assert outcomes == {0, 2}  # both kinds happened: the test exercised both paths
+
+
+def test_a_message_record_disagreeing_with_the_index_is_one_error_line(tmp_path, capsys):
+    """The time of a message record no longer matches the bag's index (rosbags asserts it)."""
+    data = bytearray(_bag(tmp_path, duration=1.0).read_bytes())
+    record = data.index(b"op=\x02", data.index(b"op=\x05"))  # the first message after the first chunk header
+    at = data.index(b"time=", record - 40) + len(b"time=")  # its header's time field, next to op
+    data[at] ^= 0x01  # one nanosecond... of the seconds field's lowest byte
+    path = tmp_path / "retimed.bag"
+    path.write_bytes(bytes(data))
+    code, _, err = _cli(capsys, path)
+    _one_error_line(code, err, "retimed.bag", "cannot be read")
