@@ -56,6 +56,7 @@ class Spec:
     goal_topic: str = "/goal_pose"
     goal_frame: str = "odom"
     stamp_jump: tuple[float, float] | None = None  # (at s, by s): every stamp from then on shifted
+    jump_only_odom_tf: bool = False  # the stamp jump on /tf's odometry only
     stamp_origin_ns: int = T0_NS  # the stamps' clock at the start (sim time: near 0), log time is T0_NS
     compression: str | None = None  # ROS 1 chunk compression: "bz2" or "lz4"
     seed: int = 7
@@ -178,9 +179,9 @@ def write_bag(path: Path, spec: Spec) -> Path:
     mount_q = quaternion_of(roll=math.pi if upside else 0.0, yaw=myaw)
     lat = 5_000_000  # the recorder got each message 5 ms after its stamp
 
-    def stamp(t: float) -> int:
+    def stamp(t: float, odom_tf: bool = False) -> int:
         ns = spec.stamp_origin_ns + int(round(t * 1e9))
-        if spec.stamp_jump is not None and t >= spec.stamp_jump[0]:
+        if spec.stamp_jump is not None and t >= spec.stamp_jump[0] and (odom_tf or not spec.jump_only_odom_tf):
             ns += int(round(spec.stamp_jump[1] * 1e9))
         return ns
 
@@ -203,7 +204,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
             events.append((logged(t), 2, spec.odom_topic, "nav_msgs/msg/Odometry",
                            out.odometry(ns, spec.odom_frame, spec.base_frame, pose, spec.speed)))
         if spec.odom_on_tf:
-            tr = out.transform(ns, spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
+            tr = out.transform(stamp(t, odom_tf=True), spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
                                quaternion_of(yaw=float(pose[2])))
             events.append((logged(t), 3, "/tf", tf_type, out.tf(tf_type, [tr])))
     n_scan = int(spec.duration * spec.scan_hz) + 1

@@ -378,3 +378,9 @@ def test_a_message_record_disagreeing_with_the_index_is_one_error_line(tmp_path,
     path.write_bytes(bytes(data))
     code, _, err = _cli(capsys, path)
     _one_error_line(code, err, "retimed.bag", "cannot be read")
+
+
+def test_a_backward_jump_of_tf_odometry_is_one_error(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="mcap", odom_topic=None, odom_on_tf=True, stamp_jump=(1.5, -30.0), jump_only_odom_tf=True)
+    code, _, err = _cli(capsys, bag)
+    _one_error_line(code, err, "stamps on /tf jump back by 29.9")

@@ -308,11 +308,13 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     delay = delays[0] if delays else 0
     mounts: dict[tuple[str, int], tuple[PlanarMount | None, str | None]] = {}
     without, changes, previous = {}, 0, ...
+    last_tf: dict[str, int] = {}
     for log_ns, _, kind, payload in events:
         if kind == "tf":
             put(payload, False)
             moved = [ns for _, child, _, _, ns in payload if child in links]
             if moved:
+                _check_monotonic("/tf", last_tf, max(moved), log_ns - events[0][0])
                 try:
                     t = tree.lookup(data.odom_frame, data.base_frame)
                 except FrameError:
