@@ -384,3 +384,17 @@ def test_a_backward_jump_of_tf_odometry_is_one_error(tmp_path, capsys):
     bag = _bag(tmp_path, fmt="mcap", odom_topic=None, odom_on_tf=True, stamp_jump=(1.5, -30.0), jump_only_odom_tf=True)
     code, _, err = _cli(capsys, bag)
     _one_error_line(code, err, "stamps on /tf jump back by 29.9")
+
+
+def test_a_default_name_of_another_type_gives_way_to_the_only_right_one(tmp_path):
+    """A /scan that is not a LaserScan, and one LaserScan under another name: that one is used."""
+    from foreign_bags import _Out
+
+    out = _Out(tmp_path / "unused", "ros1")
+    f = out.t("std_msgs/msg/Float64")(data=1.0)
+    out.close()
+    spec = Spec(scan_topic="/laser/scan", duration=2.0,
+                extra=[("/scan", "std_msgs/msg/Float64", 1_700_000_000_000_000_000 + k, f) for k in range(3)])
+    result = replay_bag(write_bag(tmp_path / "scan.bag", spec))
+    assert any(n.startswith("scan topic /laser/scan") for n in result.notes)
+    _sound(result)

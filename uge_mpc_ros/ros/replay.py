@@ -164,6 +164,8 @@ def choose_topic(topics: dict[str, tuple[str, int]], wanted: str | None, default
     if len(of_type) > 1:
         raise ValueError(f"no {default} and {len(of_type)} {msgtype} topics ({', '.join(of_type)}): "
                          f"choose one with {option}")
+    if default in topics and topics[default][0] != msgtype:  # the usual name, but not what it should be
+        raise ValueError(f"topic {default} has type {topics[default][0]}, expected {msgtype} ({option} to name another)")
     return None, None
 
 
@@ -179,12 +181,11 @@ def load_bag(path: str | Path, inputs: Inputs | None = None) -> BagData:
 def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     data = BagData()
     topics = bag_topics(path)
+    odom_topic, odom_note = choose_topic(topics, inputs.odom_topic, "/odom", ODOM_TYPE, "--odom-topic")
     scan_topic, note = choose_topic(topics, inputs.scan_topic, "/scan", SCAN_TYPE, "--scan-topic")
     if scan_topic is None:
         raise ValueError(f"no {SCAN_TYPE} topic with messages (topics: {', '.join(sorted(topics)) or 'none'})")
-    data.notes += [f"scan topic {note}"] if note else []
-    odom_topic, note = choose_topic(topics, inputs.odom_topic, "/odom", ODOM_TYPE, "--odom-topic")
-    data.notes += [f"odometry topic {note}"] if note else []
+    data.notes += [f"scan topic {n}" for n in [note] if n] + [f"odometry topic {n}" for n in [odom_note] if n]
     goal_topics = [t for t in GOAL_TOPICS if topics.get(t, ("", 0))[0] == GOAL_TYPE]
     own = [t for t in _OWN if t in topics and topics[t][0] == TOPICS[t]]
     data.notes += [f"{t} ignored: type {topics[t][0]}, not {TOPICS[t]}" for t in _OWN if t in topics and t not in own]
