@@ -398,3 +398,23 @@ def test_a_default_name_of_another_type_gives_way_to_the_only_right_one(tmp_path
     result = replay_bag(write_bag(tmp_path / "scan.bag", spec))
     assert any(n.startswith("scan topic /laser/scan") for n in result.notes)
     _sound(result)
+
+
+def test_a_reversed_scan_keeps_its_beam_count_check():
+    """Reversing a clockwise scan keeps the header's own angle span: a span that disagrees with
+    the number of ranges is still refused by the input gate, as a forward one is."""
+    from types import SimpleNamespace
+
+    from uge_mpc_ros.input_gate import GateConfig, InputGate
+    from uge_mpc_ros.odometry import TrackConfig
+
+    gate = InputGate(GateConfig(TrackConfig(), 0.5, 0.1), [], lambda: None)
+    inc = -2 * math.pi / 360
+    ok = SimpleNamespace(ranges=np.arange(360.0), angle_min=math.pi, angle_increment=inc,
+                         angle_max=math.pi + 359 * inc, range_min=0.1, range_max=12.0)
+    scan = cv.scan_of_msg(ok)
+    assert scan.angle_increment == pytest.approx(-inc) and scan.angle_min == pytest.approx(math.pi + 359 * inc)
+    assert scan.ranges[0] == 359.0 and scan.ranges[-1] == 0.0  # the most clockwise beam first now
+    assert gate.scan_problem(0, scan, 0) is None
+    bad = SimpleNamespace(**{**vars(ok), "angle_max": math.pi + 179 * inc})  # a span of 180 beams
+    assert "ranges but the angles give 180 beams" in gate.scan_problem(0, cv.scan_of_msg(bad), 0)

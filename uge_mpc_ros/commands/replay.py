@@ -110,7 +110,7 @@ def _format(s: dict) -> str:
         f"steering rate {f(s['peak_steer_rate'], '{:.2f}')} rad/s, mean |steering change| "
         f"{f(s['mean_steer_change_deg'], '{:.2f}')} deg per cycle",
         f"scans fused {s['scans_fused']}; refusals: "
-        + ("; ".join(f"{n} x {k}" for k, v in s["faults"].items() for n in [v]) or "none"),
+        + ("; ".join(f"{n} x {reason}" for reason, n in s["faults"].items()) or "none"),
         f"vs recorded ({s['compared_cycles']} cycles): |dv| max {f(s['speed_diff_max'], '{:.3g}')} "
         f"mean {f(s['speed_diff_mean'], '{:.3g}')} m/s, |ddelta| max {f(s['steer_diff_max'], '{:.3g}')} "
         f"mean {f(s['steer_diff_mean'], '{:.3g}')} rad; identical {s['identical_commands']}",
