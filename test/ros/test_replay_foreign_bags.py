@@ -21,7 +21,6 @@ from uge_mpc_ros.ros.params import default_values, settings_from_values
 from uge_mpc_ros.ros.replay import Inputs, load_bag, replay_bag
 
 VEHICLE = settings_from_values(default_values()).vehicle
-GOAL = np.array([8.0, 4.5])
 
 
 def _bag(tmp_path, name="log", **kw) -> object:
