@@ -27,6 +27,7 @@ from ..costmap import Costmap
 from ..gaussian import hellinger_sq, log_det, pairwise_log_bhattacharyya
 from .base import Controller, SamplerConfig, _shifted as _shift_rows, mppi_update
 from .noise_ahead import NoiseAhead
+from .shaped_noise import SHAPES, shaped_noise
 from ..param_meta import param
 
 # Diagonal of the process noise Q ([m^2, m^2, rad^2]). Large enough that the H^2 between the
@@ -45,6 +46,9 @@ REFINES = ("best", "best_and_nominal")
 # Smaller noise draws are made on the calling thread: below ~0.2 ms of drawing, handing a draw to
 # the helper thread (queue, wake-up, the GIL) measured no gain (docs/performance.md).
 READ_AHEAD_MIN = 16384
+# The separation's perturbations (Alg. 1's eta): "method" = the controller's own noise (noise_space,
+# noise_std: the paper), or a shape of shaped_noise.py; the final MPPI update keeps the method's.
+SEPARATION_NOISES = ("method",) + SHAPES
 
 
 @functools.lru_cache(maxsize=16)
@@ -97,6 +101,16 @@ class UgeConfig(SamplerConfig):
     refine: str = field(default="best", metadata=param(
         "UGE: MPPI samples around the cheapest particle ('best', Alg. 2) or, when an explored particle is "
         "the cheapest, split with the warm start ('best_and_nominal'; with the geodesic cost)", choices=REFINES))
+    # Issues 10/11: white per-step noise rarely makes a sustained full-lock turn (the heading after
+    # the horizon follows the mean steering); correlated noise for the separation only.
+    separation_noise: str = field(default="method", metadata=param(
+        "UGE: shape of the separation's perturbations: 'method' (noise_space and noise_std, the paper), "
+        "'control' (i.i.d. per step), 'rate' (random walk ending at its std) or 'lowpass' "
+        "(AR(1), correlation time separation_tau)", choices=SEPARATION_NOISES))
+    separation_gain: tuple[float, float] = field(default=(1.0, 1.0), metadata=param(
+        "UGE: the separation's perturbation std as multiples of noise_std [speed, steering]"))
+    separation_tau: float = field(default=1.0, metadata=param(
+        "UGE: correlation time of separation_noise=lowpass (s)", unit="s", range=(1e-3, 100.0)))
 
     @property
     def separation_iterations(self) -> int:
@@ -125,6 +139,13 @@ class UgeConfig(SamplerConfig):
                 f"need num_particles >= 2 (got {n}), iterations >= 0 (got {k}), mppi_samples >= 1 (got {l})"
             )
         # Below 1e-6 the 3x3 determinants of the kernel's 8-step products leave float64's normal range.
+        if self.separation_noise not in SEPARATION_NOISES:
+            raise ValueError(f"separation_noise={self.separation_noise!r} must be one of {', '.join(SEPARATION_NOISES)}")
+        gain = self.separation_gain
+        if len(gain) != 2 or not all(math.isfinite(g) and 0 < g <= 100 for g in gain):
+            raise ValueError(f"separation_gain={gain!r} must be two multiples of noise_std in (0, 100]")
+        if not (math.isfinite(self.separation_tau) and self.separation_tau > 0):
+            raise ValueError(f"separation_tau={self.separation_tau!r} must be a positive number of seconds")
         if len(self.process_noise) != 3 or not all(1e-6 <= q <= 1e3 for q in self.process_noise):
             raise ValueError(f"process_noise={self.process_noise!r} must be three variances in [1e-6, 1e3]")
         m = self.candidates
@@ -197,21 +218,40 @@ class UgeMpc(Controller):
         if self._noise_ahead.idle():
             self._noise_ahead.schedule([count])
 
+    def _separation_shape(self) -> tuple[str, np.ndarray]:
+        """(shape, std) of the separation's perturbations: std = separation_gain x noise_std (the
+        progress boost's noise_std included); the defaults are the method's own (shape, std)."""
+        cfg: UgeConfig = self.config
+        shape = cfg.noise_space if cfg.separation_noise == "method" else cfg.separation_noise
+        if tuple(cfg.separation_gain) == (1.0, 1.0):
+            return shape, self.noise_std
+        return shape, self.noise_std * np.asarray(cfg.separation_gain, dtype=float)
+
+    def separation_noise(self, shape: tuple[int, ...]) -> np.ndarray:
+        """Alg. 1's eta (..., T, 2): ``noise`` itself with the default settings (the same call,
+        the same stream), else the configured shape of the same standard-normal draw."""
+        kind, std = self._separation_shape()
+        if kind == self.config.noise_space and std is self.noise_std:
+            return self.noise(shape)
+        return shaped_noise(self.white_noise(shape), kind, std, self.config.dt, self.config.separation_tau)
+
     def _candidate_distributions(self, state: np.ndarray, bases: np.ndarray, m: int, next_draw: int
                                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``_feasible_distributions`` of the (G * M, T, 2) candidates ``bases[:, None] +
         noise((G, m))``: on the truck's model with control-space noise the perturbation is
         added inside the one pass (the same values as numpy's ``base + white * std``).
-        ``next_draw``: the size of the step's next noise draw, read ahead with threads."""
+        ``next_draw``: the size of the step's next noise draw, read ahead with threads. The noise
+        is the separation's (``separation_noise``)."""
         fused = getattr(self.model, "feasible_distributions", None)
-        if fused is None or self.config.noise_space != "control" or not self._own_noise():
-            raw = bases[:, None] + self.noise((bases.shape[0], m))
+        kind, std = self._separation_shape()
+        if fused is None or kind != "control" or not self._own_noise():
+            raw = bases[:, None] + self.separation_noise((bases.shape[0], m))
             self._read_ahead(next_draw)
             return self._feasible_distributions(state, raw.reshape((-1,) + bases.shape[1:]))
         white = self.white_noise((bases.shape[0], m))
         self._read_ahead(next_draw)
         self.rollouts += bases.shape[0] * m
-        return fused(state, bases, self._q, self.command_in_effect, True, white, self.noise_std)
+        return fused(state, bases, self._q, self.command_in_effect, True, white, std)
 
     def separate(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """UGE-TO around ``self.nominal``: particles (N, T, 2), their means and covariances."""
@@ -222,7 +262,7 @@ class UgeMpc(Controller):
         if cfg.persistent and self._kept is not None and self._kept.shape == (n - 1, horizon, 2):
             particles[1:] = self.feasible(self._kept)
         else:
-            particles[1:] = self.feasible(self.nominal + self.noise((n - 1,)))
+            particles[1:] = self.feasible(self.nominal + self.separation_noise((n - 1,)))
         _, means, covs, logdet = self._feasible_distributions(state, particles, project=False)
         if not cfg.separation:
             return particles, means, covs
