@@ -68,7 +68,7 @@ def test_shapes_transform_the_draw_without_touching_it() -> None:
 
 
 def controller(**settings) -> UgeMpc:
-    c = UgeMpc(UgeConfig(seed=7, **{**TO_SETTINGS, **settings}), TO_VEHICLE)
+    c = UgeMpc(UgeConfig(**{"seed": 7, **TO_SETTINGS, **settings}), TO_VEHICLE)
     c.reset(straight_nominal(c.config.horizon))
     return c
 
@@ -122,3 +122,23 @@ def test_fused_and_plain_candidate_paths_agree(settings: dict) -> None:
 def test_bad_values_are_refused_with_a_reason(settings: dict, reason: str) -> None:
     with pytest.raises(ValueError, match=reason):
         UgeConfig(**settings)
+
+
+def initial_headings(seed: int, **settings) -> np.ndarray:
+    """|heading| (deg) after the 4 s horizon of the 15 initial particles (Alg. 1's first draw,
+    no separation iteration) around the straight 0.5 m/s warm start."""
+    c = controller(seed=seed, num_particles=16, separation=False, **settings)
+    _, means, _ = c.separate(np.zeros(3))
+    return np.degrees(np.abs(means[1:, -1, 2]))
+
+
+def test_correlated_noise_turns_initial_candidates_round_where_white_noise_does_not() -> None:
+    """The failure it is for: the heading follows the mean steering, whose std under white noise
+    is 10 deg / sqrt(80). Measured (seeds 0-9): white <= 20 deg on every particle; the random
+    walk reaches 60-126 deg on every seed, > 90 deg on 4 seeds; lowpass (tau 1 s) 63-142 deg."""
+    white_max = [initial_headings(s).max() for s in range(10)]
+    assert max(white_max) < 30.0
+    for shape in ("rate", "lowpass"):
+        shaped_max = np.array([initial_headings(s, separation_noise=shape).max() for s in range(10)])
+        assert shaped_max.min() > 45.0, shape
+        assert (shaped_max > 90.0).sum() >= 2, shape
