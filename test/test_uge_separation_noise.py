@@ -142,3 +142,32 @@ def test_correlated_noise_turns_initial_candidates_round_where_white_noise_does_
         shaped_max = np.array([initial_headings(s, separation_noise=shape).max() for s in range(10)])
         assert shaped_max.min() > 45.0, shape
         assert (shaped_max > 90.0).sum() >= 2, shape
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 4, 5])
+def test_rate_space_uge_turns_round_in_the_cluttered_world(seed: int) -> None:
+    """Table I's hand-made cluttered world, goal (-6, 0) behind the robot, budget 2048: seeds on
+    which UGE-MPC with its default white noise failed after 100 iterations (docs/results/
+    table1_fair_2048). With ``noise_space=rate`` (separation and MPPI update in rate space) each is
+    solved, and the solution is checked against the exact world geometry."""
+    from uge_mpc_ros.bench.settings import method_settings
+    from uge_mpc_ros.bench.to import TO_LAMBDA_OBS
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.cost import CostConfig
+    from uge_mpc_ros.costmap import Costmap
+    from uge_mpc_ros.dynamics import VehicleConfig
+    from uge_mpc_ros.trajopt import optimise_to_goal
+    from uge_mpc_ros.world import World, resolve_world_path
+
+    world = World.load(resolve_world_path("to_cluttered"))
+    costmap = Costmap.from_world(world, VehicleConfig())
+    goal = np.asarray(world.goals[3], dtype=float)
+    assert np.allclose(goal, [-6.0, 0.0])
+    cost = CostConfig(lambda_obs=TO_LAMBDA_OBS)
+    settings = {**TO_SETTINGS, **method_settings("uge", 2048, seed, overrides={"noise_space": "rate"})}
+    result = optimise_to_goal(make_controller("uge", TO_VEHICLE, cost, **settings), costmap, world.start, goal,
+                              max_iters=100)
+    assert result.success
+    states = result.plan.states
+    in_goal = np.hypot(*(states[:, :2] - goal).T) <= cost.goal_radius
+    assert not world.footprint_collides(states[: np.argmax(in_goal) + 1], VehicleConfig()).any()
