@@ -116,6 +116,10 @@ def test_fused_and_plain_candidate_paths_agree(settings: dict) -> None:
     (dict(separation_gain=(1.0, float("nan"))), "must be two multiples of noise_std in"),
     (dict(separation_gain=(1.0, 101.0)), r"in \(0, 100\]"),
     (dict(separation_gain=(1.0,)), "must be two multiples"),
+    (dict(separation_gain="2"), "separation_gain='2' must be two multiples"),
+    (dict(separation_gain=(1.0, "3")), "must be two multiples"),
+    (dict(separation_gain=None), "separation_gain=None must be two multiples"),
+    (dict(separation_tau="1"), "separation_tau='1' must be a positive number of seconds"),
     (dict(separation_tau=0.0), "separation_tau=0.0 must be a positive number of seconds"),
     (dict(separation_tau=float("inf")), "separation_tau=inf must be a positive"),
 ])

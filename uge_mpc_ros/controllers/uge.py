@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,6 +50,14 @@ READ_AHEAD_MIN = 16384
 # The separation's perturbations (Alg. 1's eta): "method" = the controller's own noise (noise_space,
 # noise_std: the paper), or a shape of shaped_noise.py; the final MPPI update keeps the method's.
 SEPARATION_NOISES = ("method",) + SHAPES
+
+
+def _numbers(values) -> bool:
+    """``values`` is a sequence of real numbers (not bools, not strings)."""
+    try:
+        return all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in values)
+    except TypeError:
+        return False
 
 
 @functools.lru_cache(maxsize=16)
@@ -138,14 +147,14 @@ class UgeConfig(SamplerConfig):
             raise ValueError(
                 f"need num_particles >= 2 (got {n}), iterations >= 0 (got {k}), mppi_samples >= 1 (got {l})"
             )
-        # Below 1e-6 the 3x3 determinants of the kernel's 8-step products leave float64's normal range.
         if self.separation_noise not in SEPARATION_NOISES:
             raise ValueError(f"separation_noise={self.separation_noise!r} must be one of {', '.join(SEPARATION_NOISES)}")
-        gain = self.separation_gain
-        if len(gain) != 2 or not all(math.isfinite(g) and 0 < g <= 100 for g in gain):
+        gain, tau = self.separation_gain, self.separation_tau
+        if not (_numbers(gain) and len(gain) == 2 and all(math.isfinite(g) and 0 < g <= 100 for g in gain)):
             raise ValueError(f"separation_gain={gain!r} must be two multiples of noise_std in (0, 100]")
-        if not (math.isfinite(self.separation_tau) and self.separation_tau > 0):
-            raise ValueError(f"separation_tau={self.separation_tau!r} must be a positive number of seconds")
+        if not (_numbers((tau,)) and math.isfinite(tau) and tau > 0):
+            raise ValueError(f"separation_tau={tau!r} must be a positive number of seconds")
+        # Below 1e-6 the 3x3 determinants of the kernel's 8-step products leave float64's normal range.
         if len(self.process_noise) != 3 or not all(1e-6 <= q <= 1e3 for q in self.process_noise):
             raise ValueError(f"process_noise={self.process_noise!r} must be three variances in [1e-6, 1e3]")
         m = self.candidates
