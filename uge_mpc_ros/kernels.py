@@ -10,7 +10,9 @@ pairwise Bhattacharyya) come in two compiled variants of one per-sample body: a 
 a ``prange`` loop over the samples (``parallel=True``). Each sample writes only its own outputs
 and no sum runs across samples, so the result is bit-identical for any thread count. The public
 functions below (same signatures as before) pick the parallel variant when ``set_threads(n)``
-asked for more than one thread and the batch is big enough to pay for the thread launch.
+asked for more than one thread, the call's estimated work is big enough to pay for a thread
+launch, and (``adaptive``, the default) the parallel variant has measured faster than the plain
+one for calls of that kernel and size in this process (docs/performance.md, "Threads").
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from __future__ import annotations
 import math
 import os
 import threading
+import time
 
 import numpy as np
 
@@ -51,9 +54,17 @@ ERRORS = "numpy"
 
 
 # -- threads -----------------------------------------------------------------------------------
-# Below this many independent work items (samples, states or pairs) a call stays on the calling
-# thread: a parallel launch costs some tens of microseconds.
-MIN_PARALLEL_ITEMS = 64
+# A call's work is estimated in microseconds of one thread (per-item costs measured on the
+# development machine, 1 thread: tools/profile_step.py --launches). Below MIN_PARALLEL_ITEMS of
+# it a call stays on the calling thread: a parallel launch (waking the pool's sleeping worker)
+# measured ~70-90 us here, so a plan's footprint (81 states, ~2 us) never pays for one.
+MIN_PARALLEL_ITEMS = 32
+US_PER_ROLLOUT_STEP = 0.019  # rollout_flat, per sample and model step
+US_PER_COVARIANCE_STEP = 0.011  # covariance_recursion
+US_PER_PROJECTION_STEP = 0.006  # project_controls
+US_PER_PIPELINE_STEP = 0.034  # sample_pipeline with covariances (0.027 without)
+US_PER_FOOTPRINT_CIRCLE = 0.009  # footprint_cost_flat, per state and footprint circle
+US_PER_PAIR_STEP = 0.0107  # pairwise_log_bc, per (candidate, particle) pair and step
 _threads = 1  # what set_threads asked for; the library default is one thread
 _pool_pid: int | None = None  # the process that started numba's thread pool
 _thread_state = threading.local()  # .threads: what this thread last gave numba.set_num_threads
@@ -92,7 +103,9 @@ def get_threads() -> int:
     return _threads
 
 
-def _parallel(items: int) -> bool:
+def _parallel(items: float) -> bool:
+    """More than one thread asked for, ``items`` (the estimated work, us) worth a launch, and a
+    pool usable in this process."""
     global _pool_pid
     if _threads <= 1 or items < MIN_PARALLEL_ITEMS:
         return False
@@ -109,6 +122,68 @@ def _parallel(items: int) -> bool:
         numba.set_num_threads(_threads)
         _thread_state.threads = _threads
     return True
+
+
+class AdaptiveChoice:
+    """Plain or parallel variant per kernel and size class (work within a factor of 2): the one
+    measured faster per unit of work in this process, the other re-tried every ``explore``-th call.
+
+    Why: whether a second thread pays depends on the moment, not on the code: on an idle core a
+    parallel pairwise kernel at 2048 takes ~0.55x the plain one, but when other processes hold the
+    cores the worker waits for one and a launch costs more than the kernel (docs/performance.md).
+    Both variants give the same bits, so choosing by the clock changes no result. The first call
+    of each variant per class is not counted (it may compile or load the kernel)."""
+
+    def __init__(self, explore: int = 32, alpha: float = 0.25, clock=time.perf_counter) -> None:
+        self.explore, self.alpha, self.clock = explore, alpha, clock
+        self.stats: dict[tuple[str, int], list] = {}  # [us per work: plain, parallel], [calls seen], calls
+
+    def run(self, name: str, work: float, serial, parallel, args: tuple):
+        key = (name, max(0, int(work)).bit_length())
+        entry = self.stats.get(key)
+        if entry is None:
+            entry = self.stats[key] = [[None, None], [0, 0], 0]
+        rate, seen, _ = entry
+        entry[2] += 1
+        if seen[1] < 2:
+            use = 1  # the parallel variant first (a warm-up compiles it)
+        elif seen[0] < 2:
+            use = 0
+        else:
+            use = 1 if rate[1] <= rate[0] else 0
+            if entry[2] % self.explore == 0:
+                use = 1 - use
+        start = self.clock()
+        out = (parallel if use else serial)(*args)
+        elapsed = (self.clock() - start) / max(work, 1e-9)
+        if seen[use]:
+            old = rate[use]
+            rate[use] = elapsed if old is None else old + self.alpha * (elapsed - old)
+        seen[use] += 1
+        return out
+
+    def parallel_share(self) -> dict[tuple[str, int], bool]:
+        """Per (kernel, size class) measured on both variants: whether the parallel one is in use."""
+        return {k: v[0][1] <= v[0][0] for k, v in self.stats.items() if None not in v[0]}
+
+
+adaptive = True  # set_adaptive(False): the parallel variant whenever _parallel allows it
+_choice = AdaptiveChoice()
+
+
+def set_adaptive(on: bool) -> None:
+    """Choose between the variants by measured time (True, the default) or always take the
+    parallel one above the work threshold (False; what `--threads` did before)."""
+    global adaptive
+    adaptive = bool(on)
+
+
+def _dispatch(name: str, work: float, serial, parallel, *args):
+    if not _parallel(work):
+        return serial(*args)
+    if not adaptive:
+        return parallel(*args)
+    return _choice.run(name, work, serial, parallel, args)
 
 
 # -- footprint cost ----------------------------------------------------------------------------
@@ -153,8 +228,9 @@ def _footprint_parallel(states, padded, x0, y0, resolution, offsets, out):
 
 def footprint_cost_flat(states, padded, x0, y0, resolution, offsets, out):
     """max over circles of padded[row, col] at each circle centre; states (S, 3) -> out (S,)."""
-    kernel = _footprint_parallel if _parallel(states.shape[0]) else _footprint_serial
-    return kernel(states, padded, x0, y0, resolution, offsets, out)
+    work = states.shape[0] * offsets.shape[0] * US_PER_FOOTPRINT_CIRCLE
+    return _dispatch("footprint", work, _footprint_serial, _footprint_parallel,
+                     states, padded, x0, y0, resolution, offsets, out)
 
 
 # Products of 8 consecutive 3x3 determinants stay far inside float64 range for any
@@ -192,8 +268,8 @@ def _rollout_parallel(state, controls, dt, wheelbase, out):
 
 def rollout_flat(state, controls, dt, wheelbase, out):
     """Euler rollout of controls (B, T, 2) from state (3,) into out (B, T+1, 3)."""
-    kernel = _rollout_parallel if _parallel(controls.shape[0]) else _rollout_serial
-    return kernel(state, controls, dt, wheelbase, out)
+    work = controls.shape[0] * controls.shape[1] * US_PER_ROLLOUT_STEP
+    return _dispatch("rollout", work, _rollout_serial, _rollout_parallel, state, controls, dt, wheelbase, out)
 
 
 # -- covariance --------------------------------------------------------------------------------
@@ -240,8 +316,9 @@ def _covariance_parallel(states, controls, dt, qx, qy, qth, out):
 def covariance_recursion(states, controls, dt, qx, qy, qth, out):
     """Sigma_{t+1} = A_t Sigma_t A_t^T + Q with A_t = I + (a, b, 0)^T e_theta^T, on the six
     entries [xx, yy, tt, xy, xt, yt]: states (B, T+1, 3), controls (B, T, 2) -> out (B, T+1, 6)."""
-    kernel = _covariance_parallel if _parallel(controls.shape[0]) else _covariance_serial
-    return kernel(states, controls, dt, qx, qy, qth, out)
+    work = controls.shape[0] * controls.shape[1] * US_PER_COVARIANCE_STEP
+    return _dispatch("covariance", work, _covariance_serial, _covariance_parallel,
+                     states, controls, dt, qx, qy, qth, out)
 
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
@@ -312,10 +389,9 @@ def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1
     ``skip`` >= 0 leaves out (NaN) the pairs n == g + skip: UGE's candidates of particle g + 1
     against that particle itself, which its selection masks (1/N of the work).
     """
-    # One pair is a whole horizon of 3x3 algebra: worth a thread from a few pairs on.
-    pairs = c_means.shape[0] * c_means.shape[1] * means.shape[0]
-    kernel = _pairs_parallel if _parallel(pairs * 16) else _pairs_serial
-    return kernel(c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
+    work = c_means.shape[0] * c_means.shape[1] * means.shape[0] * c_means.shape[2] * US_PER_PAIR_STEP
+    return _dispatch("pairwise", work, _pairs_serial, _pairs_parallel,
+                     c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
@@ -375,8 +451,9 @@ def _project_parallel(controls, start, hold, rates, step_rates, lower, upper, ou
 
 def project_controls(controls, start, hold, rates, step_rates, lower, upper, out):
     """First block held, rate limits from ``start``, range limits: see actuator.ActuatorModel.project."""
-    kernel = _project_parallel if _parallel(controls.shape[0]) else _project_serial
-    return kernel(controls, start, hold, rates, step_rates, lower, upper, out)
+    work = controls.shape[0] * controls.shape[1] * US_PER_PROJECTION_STEP
+    return _dispatch("projection", work, _project_serial, _project_parallel,
+                     controls, start, hold, rates, step_rates, lower, upper, out)
 
 
 # -- fused per-sample pipelines ----------------------------------------------------------------
@@ -451,10 +528,6 @@ def _pipeline_parallel(controls, project, start, hold, rates, step_rates, lower,
                       covariance, qx, qy, qth, feasible, states, covs, dets, white, std)
 
 
-# A sample of the pipeline is ~4x the work of a rollout: parallel from a quarter of the items.
-PIPELINE_WEIGHT = 4
-
-
 def sample_pipeline(controls, project, start, hold, rates, step_rates, lower, upper, state, dt, wheelbase,
                     q, feasible, states, covs=None, dets=None, white=None, std=None):
     """Per sample b of controls (B, T, 2): feasible[b] = its projection (``project``; else a copy),
@@ -471,10 +544,11 @@ def sample_pipeline(controls, project, start, hold, rates, step_rates, lower, up
         white, std = np.empty((0, 0, 2)), np.ones(2)
     elif white.shape[0] % controls.shape[0] or white.shape[1:] != controls.shape[1:]:
         raise ValueError(f"white noise {white.shape} does not split over the bases {controls.shape}")
-    kernel = _pipeline_parallel if _parallel(feasible.shape[0] * PIPELINE_WEIGHT) else _pipeline_serial
-    kernel(controls, bool(project), start, hold, rates, step_rates, lower, upper, state, float(dt),
-           float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets,
-           white, np.asarray(std, dtype=float))
+    work = feasible.shape[0] * feasible.shape[1] * US_PER_PIPELINE_STEP
+    _dispatch("pipeline" if covariance else "pipeline-states", work, _pipeline_serial, _pipeline_parallel,
+              controls, bool(project), start, hold, rates, step_rates, lower, upper, state, float(dt),
+              float(wheelbase), covariance, float(q[0]), float(q[1]), float(q[2]), feasible, states, covs, dets,
+              white, np.asarray(std, dtype=float))
     return feasible, states, covs, dets
 
 
