@@ -8,6 +8,15 @@ Prints a markdown table: per budget and thread count the median step (ms of CPU 
 or of the wall clock with --timer wall; with the profiler's overhead) and each group's share of
 the profiled time. Run it on another checkout with
 PYTHONPATH=that/checkout to profile that code with the same groups.
+
+    .venv/bin/python tools/profile_step.py --launches --budgets 512,2048 --threads 2
+    .venv/bin/python tools/profile_step.py --fork-join
+
+--launches counts, per step, the kernel calls above the work threshold and the parallel regions
+actually launched (per kernel and estimated work); --fork-join times one launch of a trivial
+prange kernel on 1 and 2 threads under this process's threading layer and OpenMP wait policy
+(NUMBA_THREADING_LAYER, OMP_WAIT_POLICY, GOMP_SPINCOUNT), back to back and with Python work
+between launches (as in a step).
 """
 
 from __future__ import annotations
@@ -87,6 +96,91 @@ def profile(method: str, budget: int, threads: int, steps: int, timer: str = "cp
     return float(np.median(times)) * 1e3, {k: v / total for k, v in shares.items()}
 
 
+def launches(method: str, budget: int, threads: int, steps: int) -> list[str]:
+    """Kernel calls and parallel launches of one step (median over ``steps`` steps per scene)."""
+    from collections import Counter
+
+    from uge_mpc_ros import kernels
+    from uge_mpc_ros.bench.latency import scene
+    from uge_mpc_ros.bench.settings import method_settings
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.cost import CostConfig
+    from uge_mpc_ros.dynamics import VehicleConfig
+
+    kernels.set_threads(threads)
+    world, scenes = scene("mpc_1")
+    controller = make_controller(method, VehicleConfig(), CostConfig(),
+                                 **{**method_settings(method, budget, 0), "horizon": 80})
+    seen: Counter = Counter()
+    real = kernels._dispatch
+    timing = False
+
+    def counting(name, work, serial, parallel, *args):
+        nonlocal timing
+        ran = []
+        wrap = lambda kernel, tag: (lambda *a: ran.append(tag) or kernel(*a))  # noqa: E731
+        out = real(name, work, wrap(serial, "plain"), wrap(parallel, "parallel"), *args)
+        if timing:
+            seen[(name, round(work), ran[0])] += 1
+        return out
+
+    kernels._dispatch = counting
+    try:
+        timing = False
+        for pose, costmap in scenes:
+            controller.reset()
+            timing = False
+            for _ in range(5):
+                controller.step(pose, costmap, world.goals[0])
+            timing = True
+            for _ in range(steps):
+                controller.step(pose, costmap, world.goals[0])
+    finally:
+        kernels._dispatch = real
+    steps *= len(scenes)
+    lines = [f"{method} budget {budget} threads {threads} (adaptive {kernels.adaptive}), per step:"]
+    total = sum(v for k, v in seen.items() if k[2] == "parallel") / steps
+    calls = sum(seen.values()) / steps
+    for (name, work, variant), n in sorted(seen.items()):
+        lines.append(f"  {name:16s} ~{work:6d} us of work (1 thread)  {variant:8s} x{n / steps:.2f}")
+    lines.append(f"  {calls:.1f} kernel calls, {total:.1f} parallel launches per step")
+    return lines
+
+
+def fork_join(repeat: int = 3000) -> list[str]:
+    """Median wall time of one call of a trivial prange kernel (64 items), 1 and 2 threads."""
+    import numba
+    from numba import njit, prange
+
+    from uge_mpc_ros import kernels  # noqa: F401  (its OpenMP defaults, as in a controller)
+
+    @njit(parallel=True, nogil=True)
+    def trivial(out):
+        for i in prange(out.shape[0]):
+            out[i] = i * 0.5
+
+    out = np.empty(64)
+    lines = [f"layer {os.environ.get('NUMBA_THREADING_LAYER', 'default')} "
+             f"OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY')} GOMP_SPINCOUNT={os.environ.get('GOMP_SPINCOUNT')}"]
+    for gap_us in (0, 50, 300):
+        row = []
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            trivial(out)
+            times = []
+            for _ in range(repeat):
+                start = time.perf_counter()
+                trivial(out)
+                times.append(time.perf_counter() - start)
+                until = time.perf_counter() + gap_us * 1e-6
+                while time.perf_counter() < until:  # Python work between launches, as in a step
+                    pass
+            row.append(float(np.median(times)) * 1e6)
+        lines.append(f"  {gap_us:3d} us between launches: 1 thread {row[0]:7.1f} us, 2 threads {row[1]:7.1f} us "
+                     f"(layer in use: {numba.threading_layer()})")
+    return lines
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--method", default="uge")
@@ -97,7 +191,24 @@ def main() -> None:
                         help="cpu: the process's CPU time (robust to load; default), wall: the clock")
     parser.add_argument("--plain", action="store_true",
                         help="no profiler: print the median step time per budget and thread count only")
+    parser.add_argument("--launches", action="store_true",
+                        help="count the kernel calls and parallel launches per step instead of profiling")
+    parser.add_argument("--fork-join", action="store_true", help="time one launch of a trivial prange kernel")
+    parser.add_argument("--fixed", action="store_true",
+                        help="no adaptive choice: every call above the work threshold runs in parallel")
     args = parser.parse_args()
+    from uge_mpc_ros import kernels
+
+    kernels.set_adaptive(not args.fixed)
+    if args.fork_join:
+        print("\n".join(fork_join()))
+        return
+    if args.launches:
+        for b in args.budgets.split(","):
+            for t in args.threads.split(","):
+                print("\n".join(launches(args.method, int(b), int(t), args.steps)))
+        print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
+        return
     columns = [(int(b), int(t)) for b in args.budgets.split(",") for t in args.threads.split(",")]
     if args.plain:
         for col in columns:
