@@ -178,3 +178,32 @@ def test_omp_wait_policy_defaults_are_set_before_the_runtime_loads_and_respect_t
     assert run() == ["PASSIVE", str(kernels.DEFAULT_SPINCOUNT)]
     assert run(OMP_WAIT_POLICY="ACTIVE") == ["ACTIVE", None]  # the user's policy, no spin bound added
     assert run(GOMP_SPINCOUNT="0") == ["PASSIVE", "0"]
+
+
+def test_adaptive_choice_can_be_switched_off_from_the_environment():
+    import os
+    import subprocess
+    import sys
+
+    code = "from uge_mpc_ros import kernels; print(kernels.adaptive)"
+    for value, expected in (("0", "False"), ("off", "False"), ("1", "True"), (None, "True")):
+        env = {k: v for k, v in os.environ.items() if k != "UGE_MPC_ADAPTIVE_THREADS"}
+        if value is not None:
+            env["UGE_MPC_ADAPTIVE_THREADS"] = value
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.strip().splitlines()[-1] == expected, value
+
+
+def test_latency_report_says_how_threads_were_launched(tmp_path, two_threads):
+    import json
+
+    from uge_mpc_ros import cli
+
+    out = tmp_path / "latency.json"
+    assert cli.main(["latency", "--methods", "mppi", "--budgets", "256", "--repeat", "4", "--warmup", "1",
+                     "--horizon", "40", "--threads", "2", "--json", str(out)]) == 0
+    threading = json.loads(out.read_text())["threading"]
+    assert threading["threads"] == 2 and threading["adaptive"] is True
+    assert threading["layer"] in ("omp", "tbb", "workqueue")  # 256 x 40 samples launched a parallel region
+    assert threading["OMP_WAIT_POLICY"] == "PASSIVE"

@@ -174,7 +174,8 @@ class AdaptiveChoice:
         return {k: v[0][1] <= v[0][0] for k, v in self.stats.items() if None not in v[0]}
 
 
-adaptive = True  # set_adaptive(False): the parallel variant whenever _parallel allows it
+# set_adaptive(False) or UGE_MPC_ADAPTIVE_THREADS=0: the parallel variant whenever _parallel allows it.
+adaptive = os.environ.get("UGE_MPC_ADAPTIVE_THREADS", "1").strip() not in ("0", "false", "no", "off")
 _choice = AdaptiveChoice()
 
 

@@ -97,6 +97,7 @@ def run_latency(cfg: LatencyConfig, progress=None) -> dict:
                    "repeat": cfg.repeat, "warmup": cfg.warmup, "world": cfg.world, "seed": cfg.seed},
         "machine": machine_description(),
         "numba": kernels.HAVE_NUMBA,
+        "threading": threading_description(),
         "results": results,
     }
 
@@ -140,6 +141,22 @@ def plot_scaling(report: dict, path) -> None:
                title=f"budget {scaling['budget']}")
         ax.legend(fontsize=8)
     save(fig, path)
+
+
+def threading_description() -> dict[str, object]:
+    """What decides the kernels' thread launches in this process (docs/performance.md, "Threads")."""
+    import os
+
+    from .. import kernels
+
+    layer = None
+    if kernels.HAVE_NUMBA:
+        try:
+            layer = kernels.numba.threading_layer()
+        except ValueError:  # no parallel region launched yet
+            layer = None
+    return {"threads": kernels.get_threads(), "adaptive": kernels.adaptive, "layer": layer,
+            "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY"), "GOMP_SPINCOUNT": os.environ.get("GOMP_SPINCOUNT")}
 
 
 def machine_description() -> dict[str, str]:
