@@ -28,11 +28,11 @@ import numpy as np
 # GOMP_SPINCOUNT of 300,000 at ~25 ns a spin on this VM): on a core shared with other processes a
 # spinning thread waits for a descheduled one, and a 2-thread step measured 10-20x slower than one
 # thread. Sleeping at once (PASSIVE) instead makes every launch wake a halted vCPU (~70-90 us,
-# 20 launches a step). So: passive, but spin for DEFAULT_SPINCOUNT (~0.25 ms here, longer than
-# most gaps between a step's kernels, far shorter than the gap between steps); the adaptive choice
-# below keeps a loaded machine's launches rare. Read once, when the OpenMP runtime loads (numba's
-# first parallel launch); a policy or spin count from the environment is kept as given.
-DEFAULT_SPINCOUNT = 10000
+# 20 launches a step). So: passive, but spin for DEFAULT_SPINCOUNT (~0.5 ms here: longer than the
+# gaps between a step's kernels, 15-600 us, far shorter than the gap between steps); the adaptive
+# choice below keeps a loaded machine's launches rare. Read once, when the OpenMP runtime loads
+# (numba's first parallel launch); a policy or spin count from the environment is kept as given.
+DEFAULT_SPINCOUNT = 20000
 if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
     os.environ["GOMP_SPINCOUNT"] = str(DEFAULT_SPINCOUNT)
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
