@@ -11,6 +11,7 @@ PYTHONPATH=that/checkout to profile that code with the same groups.
 
     .venv/bin/python tools/profile_step.py --launches --budgets 512,2048 --threads 2
     .venv/bin/python tools/profile_step.py --fork-join
+    .venv/bin/python tools/profile_step.py --alternate 3 --steps 4 --budgets 512,2048
 
 --launches counts, per step, the kernel calls above the work threshold and the parallel regions
 actually launched (per kernel and estimated work); --fork-join times one launch of a trivial
@@ -147,6 +148,51 @@ def launches(method: str, budget: int, threads: int, steps: int) -> list[str]:
     return lines
 
 
+def alternate(method: str, budget: int, rounds: int, steps: int) -> list[str]:
+    """Wall time of a step, in one process alternating round by round: 1 thread, 2 threads with
+    every call above the work threshold in parallel ("fixed"), 2 threads adaptive, and 2 threads
+    adaptive without the noise read-ahead: medians over rounds of the per-round medians, ms."""
+    from uge_mpc_ros import kernels
+    from uge_mpc_ros.bench.latency import scene
+    from uge_mpc_ros.bench.settings import method_settings
+    from uge_mpc_ros.controllers import make_controller, uge
+    from uge_mpc_ros.cost import CostConfig
+    from uge_mpc_ros.dynamics import VehicleConfig
+
+    configs = {"1 thread": (1, True, True), "2 fixed": (2, False, True), "2 adaptive": (2, True, True),
+               "2 adaptive, no read-ahead": (2, True, False)}
+    world, scenes = scene("mpc_1")
+    controller = make_controller(method, VehicleConfig(), CostConfig(),
+                                 **{**method_settings(method, budget, 0), "horizon": 80})
+    read_ahead_min, adaptive = uge.READ_AHEAD_MIN, kernels.adaptive
+    medians: dict[str, list[float]] = {name: [] for name in configs}
+    try:
+        for _ in range(rounds + 1):  # the first round warms up (compiles) and is not counted
+            for name, (threads, adapt, read_ahead) in configs.items():
+                kernels.set_threads(threads)
+                kernels.set_adaptive(adapt)
+                uge.READ_AHEAD_MIN = read_ahead_min if read_ahead else 1 << 62
+                times = []
+                for pose, costmap in scenes:
+                    controller.reset()
+                    for _ in range(2):
+                        controller.step(pose, costmap, world.goals[0])
+                    for _ in range(steps):
+                        start = time.perf_counter()
+                        controller.step(pose, costmap, world.goals[0])
+                        times.append(time.perf_counter() - start)
+                medians[name].append(float(np.median(times)) * 1e3)
+    finally:
+        uge.READ_AHEAD_MIN = read_ahead_min
+        kernels.set_adaptive(adaptive)
+    one = float(np.median(medians["1 thread"][1:]))
+    line = [f"{method} budget {budget}:"]
+    for name, values in medians.items():
+        m = float(np.median(values[1:]))
+        line.append(f"{name} {m:.2f} ms (x{one / m:.2f})")
+    return ["  ".join(line)]
+
+
 def fork_join(repeat: int = 3000) -> list[str]:
     """Median wall time of one call of a trivial prange kernel (64 items), 1 and 2 threads."""
     import numba
@@ -194,6 +240,9 @@ def main() -> None:
     parser.add_argument("--launches", action="store_true",
                         help="count the kernel calls and parallel launches per step instead of profiling")
     parser.add_argument("--fork-join", action="store_true", help="time one launch of a trivial prange kernel")
+    parser.add_argument("--alternate", type=int, default=0, metavar="ROUNDS",
+                        help="wall time per step, alternating 1 thread / 2 fixed / 2 adaptive / 2 adaptive "
+                             "without read-ahead in one process for ROUNDS rounds (--steps per scene)")
     parser.add_argument("--fixed", action="store_true",
                         help="no adaptive choice: every call above the work threshold runs in parallel")
     args = parser.parse_args()
@@ -202,6 +251,11 @@ def main() -> None:
     kernels.set_adaptive(not args.fixed)
     if args.fork_join:
         print("\n".join(fork_join()))
+        return
+    if args.alternate:
+        for b in args.budgets.split(","):
+            print("\n".join(alternate(args.method, int(b), args.alternate, args.steps)), flush=True)
+        print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
         return
     if args.launches:
         for b in args.budgets.split(","):
