@@ -35,29 +35,37 @@ def _choice(explore: int = 8):
     return kernels.AdaptiveChoice(explore=explore, alpha=0.5, clock=clock), clock
 
 
+def _positions(calls: list[str], variant: str) -> list[int]:
+    return [i + 1 for i, c in enumerate(calls) if c == variant]
+
+
 def test_the_faster_variant_is_chosen_after_both_were_measured():
-    choice, clock = _choice()
+    choice, clock = _choice(explore=8)
     cost = {"serial": 100e-6, "parallel": 60e-6}
     calls: list[str] = []
     serial, parallel = _fake_kernels(clock, cost, calls)
     for _ in range(40):
         assert choice.run("pairs", 200.0, serial, parallel, (1,))[1] == 1  # the kernel's own result
-    # parallel twice (the first not counted: it may compile), serial twice, then the faster one
+    # parallel twice (the first not counted: it may compile), serial twice, then the faster one;
+    # the slower one re-tried after 8 calls, then after 16 (it lost again), then after 32
     assert calls[:4] == ["parallel", "parallel", "serial", "serial"]
-    steady = calls[4:]
-    assert steady.count("serial") == sum(1 for k in range(5, 41) if k % 8 == 0)  # only the re-tries
+    assert _positions(calls, "serial") == [3, 4, 5 + 8, 5 + 8 + 16]
     assert choice.parallel_share() == {("pairs", 8): True}
 
 
-def test_a_slower_parallel_variant_is_dropped_and_retried_every_explore_calls():
+def test_a_slower_parallel_variant_is_dropped_and_retried_ever_less_often():
     choice, clock = _choice(explore=10)
     cost = {"serial": 50e-6, "parallel": 400e-6}  # a loaded machine: the worker waits for a core
     calls: list[str] = []
     serial, parallel = _fake_kernels(clock, cost, calls)
-    for _ in range(50):
+    for _ in range(200):
         choice.run("pipeline", 100.0, serial, parallel, (0,))
-    assert calls[4:].count("parallel") == sum(1 for k in range(5, 51) if k % 10 == 0)
+    assert _positions(calls, "parallel") == [1, 2, 15, 15 + 20, 35 + 40, 75 + 80]
     assert choice.parallel_share() == {("pipeline", 7): False}
+    for _ in range(2000):  # the interval stops growing at max_explore
+        choice.run("pipeline", 100.0, serial, parallel, (0,))
+    gaps = np.diff(_positions(calls, "parallel"))
+    assert gaps.max() == choice.max_explore == 256
 
 
 def test_the_choice_follows_a_change_of_load():
@@ -72,11 +80,11 @@ def test_the_choice_follows_a_change_of_load():
             choice.run("footprint", 300.0, serial, parallel, (0,))
         tail = calls[start + n // 2:]
         return tail.count("parallel") / len(tail)
-    assert phase(40) > 0.7
+    assert phase(100) > 0.9
     cost["parallel"] = 300e-6
-    assert phase(60) < 0.3
+    assert phase(300) < 0.1
     cost["parallel"] = 55e-6
-    assert phase(60) > 0.7
+    assert phase(600) > 0.9
 
 
 def test_the_first_call_of_each_variant_is_not_counted():

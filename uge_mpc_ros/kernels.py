@@ -133,36 +133,47 @@ def _parallel(items: float) -> bool:
 
 class AdaptiveChoice:
     """Plain or parallel variant per kernel and size class (work within a factor of 2): the one
-    measured faster per unit of work in this process, the other re-tried every ``explore``-th call.
+    measured faster per unit of work in this process (a moving average), the other re-tried now
+    and then: after ``explore`` calls, then after twice as many each time it loses again (up to
+    ``max_explore``), and again after ``explore`` once a re-try beats the variant in use.
 
     Why: whether a second thread pays depends on the moment, not on the code: on an idle core a
     parallel pairwise kernel at 2048 takes ~0.55x the plain one, but when other processes hold the
     cores the worker waits for one and a launch costs more than the kernel (docs/performance.md).
     Both variants give the same bits, so choosing by the clock changes no result. The first call
-    of each variant per class is not counted (it may compile or load the kernel)."""
+    of each variant per class is not counted (it may compile or load the kernel). Re-tries back
+    off because on a loaded machine each costs a slow launch."""
 
-    def __init__(self, explore: int = 32, alpha: float = 0.25, clock=time.perf_counter) -> None:
-        self.explore, self.alpha, self.clock = explore, alpha, clock
-        self.stats: dict[tuple[str, int], list] = {}  # [us per work: plain, parallel], [calls seen], calls
+    def __init__(self, explore: int = 32, alpha: float = 0.25, clock=time.perf_counter,
+                 max_explore: int = 256) -> None:
+        self.explore, self.alpha, self.clock, self.max_explore = explore, alpha, clock, max_explore
+        # per class: [us per work: plain, parallel], [calls timed: plain, parallel], calls, re-try interval, next re-try
+        self.stats: dict[tuple[str, int], list] = {}
 
     def run(self, name: str, work: float, serial, parallel, args: tuple):
         key = (name, max(0, int(work)).bit_length())
         entry = self.stats.get(key)
         if entry is None:
-            entry = self.stats[key] = [[None, None], [0, 0], 0]
-        rate, seen, _ = entry
+            entry = self.stats[key] = [[None, None], [0, 0], 0, self.explore, 0]
+        rate, seen = entry[0], entry[1]
         entry[2] += 1
+        best = retry = None
         if seen[1] < 2:
             use = 1  # the parallel variant first (a warm-up compiles it)
         elif seen[0] < 2:
             use = 0
         else:
-            use = 1 if rate[1] <= rate[0] else 0
-            if entry[2] % self.explore == 0:
-                use = 1 - use
+            if not entry[4]:
+                entry[4] = entry[2] + entry[3]
+            best = use = 1 if rate[1] <= rate[0] else 0
+            if entry[2] >= entry[4]:
+                use, retry = 1 - best, True
         start = self.clock()
         out = (parallel if use else serial)(*args)
         elapsed = (self.clock() - start) / max(work, 1e-9)
+        if retry:  # a re-try that beats the variant in use is repeated soon, else later and later
+            entry[3] = self.explore if elapsed < rate[best] else min(2 * entry[3], self.max_explore)
+            entry[4] = entry[2] + entry[3]
         if seen[use]:
             old = rate[use]
             rate[use] = elapsed if old is None else old + self.alpha * (elapsed - old)
