@@ -29,7 +29,7 @@ import numpy as np
 # spinning thread waits for a descheduled one, and a 2-thread step measured 10-20x slower than one
 # thread. Sleeping at once (PASSIVE) instead makes every launch wake a halted vCPU (~70-90 us,
 # 20 launches a step). So: passive, but spin for DEFAULT_SPINCOUNT (~0.5 ms here: longer than the
-# gaps between a step's kernels, 15-600 us, far shorter than the gap between steps); the adaptive
+# gaps between a step's kernels, mostly 10-600 us, far shorter than the gap between steps); the adaptive
 # choice below keeps a loaded machine's launches rare. Read once, when the OpenMP runtime loads
 # (numba's first parallel launch); a policy or spin count from the environment is kept as given.
 DEFAULT_SPINCOUNT = 20000
@@ -62,9 +62,10 @@ ERRORS = "numpy"
 
 # -- threads -----------------------------------------------------------------------------------
 # A call's work is estimated in microseconds of one thread (per-item costs measured on the
-# development machine, 1 thread: tools/profile_step.py --launches). Below MIN_PARALLEL_ITEMS of
-# it a call stays on the calling thread: a parallel launch (waking the pool's sleeping worker)
-# measured ~70-90 us here, so a plan's footprint (81 states, ~2 us) never pays for one.
+# development machine, 1 thread, each kernel alone; tools/profile_step.py --launches prints the
+# estimate of every call of a step). Below MIN_PARALLEL_ITEMS of it a call stays on the calling
+# thread: waking the pool's sleeping worker measured ~70-90 us here, so a plan's footprint
+# (81 states, ~2 us) never pays for a launch.
 MIN_PARALLEL_ITEMS = 32
 US_PER_ROLLOUT_STEP = 0.019  # rollout_flat, per sample and model step
 US_PER_COVARIANCE_STEP = 0.011  # covariance_recursion
