@@ -18,6 +18,8 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --totals        # counts over both into the json
     .venv/bin/python tools/mutation_blind.py --all --resume --ignore test/test_pinned_blind.py
         # the reserve against the suite without the tests written after the list was seen
+    .venv/bin/python tools/mutation_blind.py --list blind2 ...   # the second blind list
+        # (tools/mutants_blind2.py), results in docs/results/mutation_blind2.json
 """
 
 from __future__ import annotations
@@ -41,6 +43,21 @@ sys.path.insert(0, str(ROOT / "tools"))
 from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
 
 OUT = ROOT / "docs" / "results" / "mutation_blind.json"
+# --list: which mutant list (module in tools/) and where its results go.
+LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json")}
+LIST_NAME = "blind"
+
+
+def use_list(name: str) -> None:
+    """Point MUTANTS, RESERVE and OUT at list ``name`` (the functions below read these globals)."""
+    global MUTANTS, RESERVE, OUT, LIST_NAME
+    import importlib
+
+    module_name, out_name = LISTS[name]
+    module = importlib.import_module(module_name)
+    MUTANTS, RESERVE = module.MUTANTS, getattr(module, "RESERVE", set())
+    OUT = ROOT / "docs" / "results" / out_name
+    LIST_NAME = name
 PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider"]
 NON_DDS = ["test", "--ignore=test/ros"]
 DDS = ["test/ros"]
@@ -232,7 +249,8 @@ def save(data: dict, record: dict) -> None:
         data["summary"] = counts
         data["updated"] = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
         data["commit"] = git_commit()
-        data["command"] = "nice -n 10 .venv/bin/python tools/mutation_blind.py (per mutant: pytest " \
+        data["list"] = f"tools/{LISTS[LIST_NAME][0]}.py"
+        data["command"] = f"nice -n 10 .venv/bin/python tools/mutation_blind.py --list {LIST_NAME} (per mutant: pytest " \
                           + " ".join(PYTEST[2:] + NON_DDS) + "; survivors also " + " ".join(DDS) + ")"
         OUT.parent.mkdir(parents=True, exist_ok=True)
         OUT.write_text(json.dumps(data, indent=1) + "\n")
@@ -240,6 +258,9 @@ def save(data: dict, record: dict) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--list", choices=sorted(LISTS), default="blind",
+                        help="mutant list: 'blind' (tools/mutants_blind.py, the default) or 'blind2' "
+                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json)")
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
     parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
     parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
@@ -259,6 +280,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--ignore", nargs="*", default=[],
                         help="non-DDS stage without these test files (recorded per mutant as ignored_tests)")
     args = parser.parse_args(argv)
+    use_list(args.list)
 
     chosen = [m for m in MUTANTS if (m.id in args.only if args.only else args.all or m.id not in RESERVE)]
     if args.in_order and args.only:
@@ -267,7 +289,7 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         parser.error(f"unknown mutant ids: {', '.join(sorted(unknown))}")
     if len({m.id for m in MUTANTS}) != len(MUTANTS):
-        parser.error("duplicate mutant ids in tools/mutants_blind.py")
+        parser.error(f"duplicate mutant ids in tools/{LISTS[LIST_NAME][0]}.py")
     if args.totals:
         data = load()
         data["totals"] = totals(data)
