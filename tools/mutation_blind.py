@@ -134,7 +134,16 @@ def related_first(copy: Path, mutant: Mutant | None) -> list[str]:
     if mutant is None:
         return []
     stem = Path(mutant.file).stem
-    return sorted(str(p.relative_to(copy)) for p in (copy / "test").glob(f"test_{stem}*.py"))
+    named = sorted(str(p.relative_to(copy)) for p in (copy / "test").glob(f"test_{stem}*.py"))
+    if LIST_NAME == "blind":
+        return named  # the first list's runs: unchanged
+    # Then the test files that import the module, smallest first (a faster -x stop only: the
+    # whole suite still runs after them, so what kills a mutant is the same).
+    uses = re.compile(rf"uge_mpc_ros(\.\w+)*\.{stem}\b|from uge_mpc_ros(\.\w+)* import [^\n]*\b{stem}\b")
+    importers = sorted((p for p in (copy / "test").glob("test_*.py")
+                        if str(p.relative_to(copy)) not in named and uses.search(p.read_text())),
+                       key=lambda p: p.stat().st_size)
+    return named + [str(p.relative_to(copy)) for p in importers]
 
 
 def run_one(python: str, mutant: Mutant | None, dds: bool, timeout: float, previous: dict | None = None,
