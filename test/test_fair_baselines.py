@@ -18,23 +18,12 @@ from uge_mpc_ros.costmap import Costmap
 from uge_mpc_ros.ros.params import SPEC_BY_NAME, settings_from_values
 from uge_mpc_ros.trajopt import TO_SETTINGS, TO_VEHICLE, straight_nominal
 
+from recording import record_rollouts
+
 GOAL = np.array([4.0, 2.0])
 START = np.zeros(3)
 # What each reference does with the unperturbed mean (docs/algorithms-notes.md names the code).
 REFERENCE_INCLUDE_NOMINAL = {"mppi": False, "log_mppi": True, "mog_mppi": False, "svmpc": False, "uge": True}
-
-
-def record_rollouts(controller: Controller) -> list[np.ndarray]:
-    """Wrap the model's rollout to keep every batch of controls it is given."""
-    batches: list[np.ndarray] = []
-    inner = controller.model.rollout
-
-    def recorded(state, controls):
-        batches.append(np.array(controls))
-        return inner(state, controls)
-
-    controller.model.rollout = recorded
-    return batches
 
 
 def test_include_nominal_defaults_are_the_references() -> None:

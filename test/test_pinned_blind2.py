@@ -17,6 +17,8 @@ import pytest
 from uge_mpc_ros.controllers import make_controller
 from uge_mpc_ros.controllers.log_mppi import lognormal_parameters
 
+from recording import record_rollouts
+
 
 # -- controllers/log_mppi.py -------------------------------------------------------------------
 @pytest.mark.parametrize("mean, variance", [(1.0, 1.0), (2.0, 1.0), (0.5, 0.3), (3.0, 7.0)])
@@ -141,14 +143,8 @@ def test_each_mog_component_is_updated_by_the_softmax_of_its_own_samples(open_co
     samples (written out here from the recorded samples and their costs)."""
     controller = make_controller("mog_mppi", seed=2, horizon=20, num_components=4, samples_per_component=16,
                                  sample_budget=128)
-    batches: list[np.ndarray] = []
     inner = controller.model.rollout
-
-    def recorded(state, controls):
-        batches.append(np.array(controls))
-        return inner(state, controls)
-
-    controller.model.rollout = recorded
+    batches = record_rollouts(controller)
     state, goal = np.zeros(3), np.array([4.0, 1.0])
     controller.optimise(state, open_costmap, goal)
     samples = batches[0]  # (G * S, T, 2), the first batch rolled out
