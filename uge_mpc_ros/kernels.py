@@ -342,23 +342,113 @@ def covariance_recursion(states, controls, dt, qx, qy, qth, out):
 
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
+# Per pair (candidate, particle) the kernel runs two loops over the steps: a branch-free one that
+# LLVM vectorises (4 steps per AVX2 instruction: the mean covariance, its cofactors, determinant
+# and quadratic form, i.e. every per-step term) and the sequential sum of those terms with one
+# log per DET_CHUNK steps, in the order the scalar formula always had (so the same bits: the sum is
+# not reassociated, no fused multiply-add). The operands are packed component-major, steps
+# contiguous (unit-stride loads), and pre-scaled: 0.5 * (a + b) == 0.5 a + 0.5 b and
+# 0.25 * (a + b) == 0.25 a + 0.25 b exactly when the halves are normal numbers (a power-of-two
+# scaling commutes with rounding), which _packed_normal checks; inputs outside that range, and
+# heading differences beyond the in-range angle wrap, take the scalar formula (_pair_scalar).
+PACKED = 10  # rows of a packed trajectory: 0.5 * covariance (6), mean (3), 0.25 * log det
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+_WRAP_LIMIT = 2.0 * _TWO_PI  # |pi - dth| below it: the wrap of Python's % without fmod
+
+
+@njit(inline="always", fastmath=False, error_model=ERRORS)
+def _packed_normal(v):
+    """v may be halved and summed in place of 0.5 * (a + b): zero or a normal, not huge number."""
+    return v == 0.0 or 1e-300 <= abs(v) <= 1e300
+
+
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
-def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item.
-    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
-    cands, steps = c_means.shape[1], c_means.shape[2]
-    parts = means.shape[0]
-    g = i // (cands * parts)
-    m = (i // parts) % cands
-    n = i % parts
-    if skip >= 0 and n == g + skip:
-        out[g, m, n] = np.nan
-        return
+def _pack_trajectory(means, covs, logdet, out):
+    """One trajectory's means (T1, 3), covariances (T1, 6), log dets (T1,) -> out (PACKED, T1);
+    False if a value is outside the range where the pre-scaled sums are exact (or not finite)."""
+    ok = True
+    for t in range(means.shape[0]):
+        for k in range(6):
+            v = covs[t, k]
+            ok &= _packed_normal(v)
+            out[k, t] = 0.5 * v
+        for k in range(3):
+            out[6 + k, t] = means[t, k]
+        v = logdet[t]
+        ok &= abs(v) <= 1e300
+        out[9, t] = 0.25 * v
+    return ok
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pack_particles(means, covs, logdet, out):
+    ok = True
+    for n in range(means.shape[0]):
+        ok &= _pack_trajectory(means[n], covs[n], logdet[n], out[n])
+    return ok
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_terms(a, b, term, dets):
+    """Steps of one pair of packed trajectories: term[t] = 1/4 (log|S_a| + log|S_b|) - 1/8 dmu^T
+    S^-1 dmu and dets[t] = |S| (S = (S_a + S_b) / 2), each by the scalar formula's expressions.
+    Branch-free (vectorised); returns how many steps need the general angle wrap (then the
+    caller takes the scalar formula)."""
+    bad = 0
+    for t in range(a.shape[1]):
+        xx = a[0, t] + b[0, t]
+        yy = a[1, t] + b[1, t]
+        tt = a[2, t] + b[2, t]
+        xy = a[3, t] + b[3, t]
+        xt = a[4, t] + b[4, t]
+        yt = a[5, t] + b[5, t]
+        k_xx = yy * tt - yt * yt
+        k_yy = xx * tt - xt * xt
+        k_tt = xx * yy - xy * xy
+        k_xy = xt * yt - xy * tt
+        k_xt = xy * yt - xt * yy
+        k_yt = xy * xt - xx * yt
+        det = xx * k_xx + xy * k_xy + xt * k_xt
+        dx = a[6, t] - b[6, t]
+        dy = a[7, t] - b[7, t]
+        d = a[8, t] - b[8, t]
+        # pi - ((pi - d) % 2 pi) as numba computes it (fmod, then + 2 pi if negative) for
+        # |pi - d| < 4 pi, where fmod is one exact subtraction (Sterbenz); beyond: counted.
+        x = _PI - d
+        f = x - _TWO_PI if x >= _TWO_PI else (x + _TWO_PI if x <= -_TWO_PI else x)
+        mod = f + _TWO_PI if f < 0.0 else f
+        dth = _PI - mod if (d > _PI or d <= -_PI) else d
+        bad += 1 if abs(x) >= _WRAP_LIMIT else 0
+        quad = (k_xx * dx * dx + k_yy * dy * dy + k_tt * dth * dth
+                + 2.0 * (k_xy * dx * dy + k_xt * dx * dth + k_yt * dy * dth)) / det
+        term[t] = (a[9, t] + b[9, t]) - 0.125 * quad
+        dets[t] = det
+    return bad
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_sum(term, dets):
+    """The scalar formula's sum over steps of _pair_terms' output: the same order, the same logs."""
+    total = 0.0
+    det_product = 1.0  # one log per DET_CHUNK steps instead of one per step
+    for t in range(term.shape[0]):
+        total += term[t]
+        det_product *= dets[t]
+        if t % DET_CHUNK == DET_CHUNK - 1:
+            total -= 0.5 * math.log(det_product)
+            det_product = 1.0
+    return total - 0.5 * math.log(det_product)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_scalar(g, m, n, c_means, c_covs, c_logdet, means, covs, logdet):
+    """log BC of candidate (g, m) and particle n by the scalar formula (any input: the reference)."""
     two_pi = 2.0 * math.pi
     pi = math.pi
     total = 0.0
-    det_product = 1.0  # one log per DET_CHUNK steps instead of one per step
-    for t in range(steps):
+    det_product = 1.0
+    for t in range(c_means.shape[2]):
         xx = 0.5 * (c_covs[g, m, t, 0] + covs[n, t, 0])
         yy = 0.5 * (c_covs[g, m, t, 1] + covs[n, t, 1])
         tt = 0.5 * (c_covs[g, m, t, 2] + covs[n, t, 2])
@@ -384,20 +474,40 @@ def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
         if t % DET_CHUNK == DET_CHUNK - 1:
             total -= 0.5 * math.log(det_product)
             det_product = 1.0
-    out[g, m, n] = total - 0.5 * math.log(det_product)
+    return total - 0.5 * math.log(det_product)
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
-def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    for i in range(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
+def _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    """Candidate r of the flattened (G, M) grid against every particle: one item of the kernel.
+    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
+    cands, steps = c_means.shape[1], c_means.shape[2]
+    g = r // cands
+    m = r % cands
+    own = np.empty((PACKED, steps))
+    fast = _pack_trajectory(c_means[g, m], c_covs[g, m], c_logdet[g, m], own) and packed_ok
+    term = np.empty(steps)
+    dets = np.empty(steps)
+    for n in range(means.shape[0]):
+        if skip >= 0 and n == g + skip:
+            out[g, m, n] = np.nan
+        elif fast and _pair_terms(own, packed[n], term, dets) == 0:
+            out[g, m, n] = _pair_sum(term, dets)
+        else:
+            out[g, m, n] = _pair_scalar(g, m, n, c_means, c_covs, c_logdet, means, covs, logdet)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    for r in range(c_means.shape[0] * c_means.shape[1]):
+        _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out)
     return out
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
-def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    for i in prange(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
+def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    for r in prange(c_means.shape[0] * c_means.shape[1]):
+        _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out)
     return out
 
 
@@ -405,13 +515,16 @@ def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1
     """log BC between every candidate (G, M) and every particle (N,), summed over steps.
 
     c_means (G, M, T1, 3), c_covs (G, M, T1, 6), c_logdet (G, M, T1); means (N, T1, 3),
-    covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya.
+    covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya,
+    the same bits as the scalar kernel (_pair_scalar) for every pair.
     ``skip`` >= 0 leaves out (NaN) the pairs n == g + skip: UGE's candidates of particle g + 1
     against that particle itself, which its selection masks (1/N of the work).
     """
+    packed = np.empty((means.shape[0], PACKED, means.shape[1]))
+    packed_ok = bool(_pack_particles(means, covs, logdet, packed))  # once per call, shared by every candidate
     work = c_means.shape[0] * c_means.shape[1] * means.shape[0] * c_means.shape[2] * US_PER_PAIR_STEP
     return _dispatch("pairwise", work, _pairs_serial, _pairs_parallel,
-                     c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
+                     c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, int(skip), out)
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
