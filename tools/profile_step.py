@@ -12,6 +12,11 @@ PYTHONPATH=that/checkout to profile that code with the same groups.
     .venv/bin/python tools/profile_step.py --launches --budgets 512,2048 --threads 2
     .venv/bin/python tools/profile_step.py --fork-join
     .venv/bin/python tools/profile_step.py --alternate 3 --steps 4 --budgets 512,2048
+    .venv/bin/python tools/profile_step.py --kernels --budgets 512,2048
+
+--kernels times the pairwise Bhattacharyya and the sample pipeline kernels alone (one thread,
+process CPU time, median over repeats) on the very inputs a step hands them (captured from steps
+on the latency scenes): per call and per pair-step / sample-step.
 
 --launches counts, per step, the kernel calls above the work threshold and the parallel regions
 actually launched (per kernel and estimated work); --fork-join times one launch of a trivial
@@ -148,6 +153,59 @@ def launches(method: str, budget: int, threads: int, steps: int) -> list[str]:
     return lines
 
 
+def kernel_times(method: str, budget: int, steps: int, repeat: int = 15) -> list[str]:
+    """CPU time of the pairwise and pipeline kernels alone, 1 thread, on a step's own inputs."""
+    from uge_mpc_ros import kernels
+    from uge_mpc_ros.bench.latency import scene
+    from uge_mpc_ros.bench.settings import method_settings
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.cost import CostConfig
+    from uge_mpc_ros.dynamics import VehicleConfig
+
+    kernels.set_threads(1)
+    world, scenes = scene("mpc_1")
+    controller = make_controller(method, VehicleConfig(), CostConfig(),
+                                 **{**method_settings(method, budget, 0), "horizon": 80})
+    captured: dict[str, list[tuple]] = {"pairwise": [], "pipeline": []}
+    real = {"pairwise": kernels.pairwise_log_bc, "pipeline": kernels.sample_pipeline}
+
+    def capture(name):
+        def wrapper(*args, **kwargs):
+            captured[name].append((args, kwargs))
+            return real[name](*args, **kwargs)
+        return wrapper
+
+    for pose, costmap in scenes:
+        controller.reset()
+        for _ in range(3):
+            controller.step(pose, costmap, world.goals[0])
+        kernels.pairwise_log_bc, kernels.sample_pipeline = capture("pairwise"), capture("pipeline")
+        try:
+            for _ in range(steps):
+                controller.step(pose, costmap, world.goals[0])
+        finally:
+            kernels.pairwise_log_bc, kernels.sample_pipeline = real["pairwise"], real["pipeline"]
+    lines = [f"{method} budget {budget}, 1 thread, CPU time per call (median of {repeat}), summed over a step:"]
+    calls_per_step = {name: len(calls) / (steps * len(scenes)) for name, calls in captured.items()}
+    for name, calls in captured.items():
+        per_call, units = [], 0
+        for args, kwargs in calls:
+            real[name](*args, **kwargs)  # compiled and warm
+            times = []
+            for _ in range(repeat):
+                start = time.process_time()
+                real[name](*args, **kwargs)
+                times.append(time.process_time() - start)
+            per_call.append(float(np.median(times)))
+            units += (args[0].shape[0] * args[0].shape[1] * args[3].shape[0] * args[0].shape[2] if name == "pairwise"
+                      else args[12].shape[0] * args[12].shape[1])
+        total = sum(per_call)
+        unit = "pair-step" if name == "pairwise" else "sample-step"
+        lines.append(f"  {name:9s} {calls_per_step[name]:.0f} calls/step, {1e3 * total / len(calls) * calls_per_step[name]:.3f} "
+                     f"ms/step, {1e9 * total / units:.2f} ns per {unit}")
+    return lines
+
+
 def alternate(method: str, budget: int, rounds: int, steps: int) -> list[str]:
     """Wall time of a step, in one process alternating round by round: 1 thread, 2 threads with
     every call above the work threshold in parallel ("fixed"), 2 threads adaptive, and 2 threads
@@ -243,6 +301,8 @@ def main() -> None:
     parser.add_argument("--alternate", type=int, default=0, metavar="ROUNDS",
                         help="wall time per step, alternating 1 thread / 2 fixed / 2 adaptive / 2 adaptive "
                              "without read-ahead in one process for ROUNDS rounds (--steps per scene)")
+    parser.add_argument("--kernels", action="store_true",
+                        help="CPU time of the pairwise and pipeline kernels alone on a step's inputs (1 thread)")
     parser.add_argument("--fixed", action="store_true",
                         help="no adaptive choice: every call above the work threshold runs in parallel")
     args = parser.parse_args()
@@ -251,6 +311,11 @@ def main() -> None:
     kernels.set_adaptive(not args.fixed)
     if args.fork_join:
         print("\n".join(fork_join()))
+        return
+    if args.kernels:
+        for b in args.budgets.split(","):
+            print("\n".join(kernel_times(args.method, int(b), min(args.steps, 2))), flush=True)
+        print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
         return
     if args.alternate:
         for b in args.budgets.split(","):
