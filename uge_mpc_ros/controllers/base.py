@@ -18,6 +18,7 @@ import numpy as np
 from ..cost import CostConfig, CostResult, trajectory_cost
 from ..costmap import Costmap
 from ..dynamics import VehicleConfig
+from ..heap import keep_freed_memory
 from ..motion_model import BicycleActuatorModel, MotionModel
 from ..param_meta import internal, param, part
 
@@ -142,6 +143,7 @@ class Controller(ABC):
                             "(rollout, project, jacobians, covariances, dt, lower, upper)")
         elif not math.isclose(model.dt, config.dt, rel_tol=1e-12):
             raise ValueError(f"{self.name}: model dt={model.dt} differs from the config's dt={config.dt}")
+        keep_freed_memory()  # a step's big temporaries reuse freed heap instead of faulting pages in (heap.py)
         self.config = config
         self.vehicle = vehicle
         self.cost_config = cost
