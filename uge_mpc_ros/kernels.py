@@ -21,6 +21,7 @@ import math
 import os
 import threading
 import time
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -132,6 +133,20 @@ def _parallel(items: float) -> bool:
     return True
 
 
+@dataclass
+class ClassStats:
+    """What AdaptiveChoice knows of one (kernel, size class): per variant (index 0 plain,
+    1 parallel) the moving average of seconds per unit of work and how many calls were timed,
+    the calls so far, the current re-try interval and the call count at which to re-try next
+    (0: not scheduled yet)."""
+
+    rate: list = field(default_factory=lambda: [None, None])
+    timed: list = field(default_factory=lambda: [0, 0])
+    calls: int = 0
+    interval: int = 0
+    next_retry: int = 0
+
+
 class AdaptiveChoice:
     """Plain or parallel variant per kernel and size class (work within a factor of 2): the one
     measured faster per unit of work in this process (a moving average), the other re-tried now
@@ -148,42 +163,41 @@ class AdaptiveChoice:
     def __init__(self, explore: int = 32, alpha: float = 0.25, clock=time.perf_counter,
                  max_explore: int = 256) -> None:
         self.explore, self.alpha, self.clock, self.max_explore = explore, alpha, clock, max_explore
-        # per class: [us per work: plain, parallel], [calls timed: plain, parallel], calls, re-try interval, next re-try
-        self.stats: dict[tuple[str, int], list] = {}
+        self.stats: dict[tuple[str, int], ClassStats] = {}
 
     def run(self, name: str, work: float, serial, parallel, args: tuple):
         key = (name, max(0, int(work)).bit_length())
         entry = self.stats.get(key)
         if entry is None:
-            entry = self.stats[key] = [[None, None], [0, 0], 0, self.explore, 0]
-        rate, seen = entry[0], entry[1]
-        entry[2] += 1
+            entry = self.stats[key] = ClassStats(interval=self.explore)
+        rate, timed = entry.rate, entry.timed
+        entry.calls += 1
         best = retry = None
-        if seen[1] < 2:
+        if timed[1] < 2:
             use = 1  # the parallel variant first (a warm-up compiles it)
-        elif seen[0] < 2:
+        elif timed[0] < 2:
             use = 0
         else:
-            if not entry[4]:
-                entry[4] = entry[2] + entry[3]
+            if not entry.next_retry:
+                entry.next_retry = entry.calls + entry.interval
             best = use = 1 if rate[1] <= rate[0] else 0
-            if entry[2] >= entry[4]:
+            if entry.calls >= entry.next_retry:
                 use, retry = 1 - best, True
         start = self.clock()
         out = (parallel if use else serial)(*args)
         elapsed = (self.clock() - start) / max(work, 1e-9)
         if retry:  # a re-try that beats the variant in use is repeated soon, else later and later
-            entry[3] = self.explore if elapsed < rate[best] else min(2 * entry[3], self.max_explore)
-            entry[4] = entry[2] + entry[3]
-        if seen[use]:
+            entry.interval = self.explore if elapsed < rate[best] else min(2 * entry.interval, self.max_explore)
+            entry.next_retry = entry.calls + entry.interval
+        if timed[use]:
             old = rate[use]
             rate[use] = elapsed if old is None else old + self.alpha * (elapsed - old)
-        seen[use] += 1
+        timed[use] += 1
         return out
 
     def parallel_share(self) -> dict[tuple[str, int], bool]:
         """Per (kernel, size class) measured on both variants: whether the parallel one is in use."""
-        return {k: v[0][1] <= v[0][0] for k, v in self.stats.items() if None not in v[0]}
+        return {k: v.rate[1] <= v.rate[0] for k, v in self.stats.items() if None not in v.rate}
 
 
 # set_adaptive(False) or UGE_MPC_ADAPTIVE_THREADS=0: the parallel variant whenever _parallel allows it.
