@@ -199,8 +199,8 @@ MUTANTS: list[Mutant] = [
            "after a recovery the next one starts at once instead of after recovery_after"),
     # -- gaussian.py / kernels.py (UGE) ---------------------------------------------------------
     Mutant("kern_bc_quad_weight", "uge_mpc_ros/kernels.py",
-           "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.125 * quad",
-           "total += 0.25 * (c_logdet[g, m, t] + logdet[n, t]) - 0.25 * quad",
+           "term[t] = (a[9, t] + b[9, t]) - 0.125 * quad",
+           "term[t] = (a[9, t] + b[9, t]) - 0.25 * quad",
            "compiled log BC weights the Mahalanobis term 1/4 instead of 1/8"),
     Mutant("kern_cov_xy_term", "uge_mpc_ros/kernels.py",
            "xy + a * yt + c * xt + a * c * tt,",

@@ -452,7 +452,7 @@ def _pair_sum(term, dets):
         if t % DET_CHUNK == DET_CHUNK - 1:
             total -= 0.5 * math.log(det_product)
             det_product = 1.0
-    return total - 0.5 * math.log(det_product)
+    return total - 0.5 * math.log(det_product)  # the last, partial chunk
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
