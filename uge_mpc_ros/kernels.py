@@ -21,6 +21,7 @@ import math
 import os
 import threading
 import time
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -72,7 +73,7 @@ US_PER_COVARIANCE_STEP = 0.011  # covariance_recursion
 US_PER_PROJECTION_STEP = 0.006  # project_controls
 US_PER_PIPELINE_STEP = 0.034  # sample_pipeline with covariances (0.027 without)
 US_PER_FOOTPRINT_CIRCLE = 0.009  # footprint_cost_flat, per state and footprint circle
-US_PER_PAIR_STEP = 0.0107  # pairwise_log_bc, per (candidate, particle) pair and step
+US_PER_PAIR_STEP = 0.0048  # pairwise_log_bc, per (candidate, particle) pair and step (0.0107 before 2026-12-17 s7)
 _threads = 1  # what set_threads asked for; the library default is one thread
 _pool_pid: int | None = None  # the process that started numba's thread pool
 _thread_state = threading.local()  # .threads: what this thread last gave numba.set_num_threads
@@ -132,6 +133,20 @@ def _parallel(items: float) -> bool:
     return True
 
 
+@dataclass
+class ClassStats:
+    """What AdaptiveChoice knows of one (kernel, size class): per variant (index 0 plain,
+    1 parallel) the moving average of seconds per unit of work and how many calls were timed,
+    the calls so far, the current re-try interval and the call count at which to re-try next
+    (0: not scheduled yet)."""
+
+    rate: list = field(default_factory=lambda: [None, None])
+    timed: list = field(default_factory=lambda: [0, 0])
+    calls: int = 0
+    interval: int = 0
+    next_retry: int = 0
+
+
 class AdaptiveChoice:
     """Plain or parallel variant per kernel and size class (work within a factor of 2): the one
     measured faster per unit of work in this process (a moving average), the other re-tried now
@@ -148,42 +163,41 @@ class AdaptiveChoice:
     def __init__(self, explore: int = 32, alpha: float = 0.25, clock=time.perf_counter,
                  max_explore: int = 256) -> None:
         self.explore, self.alpha, self.clock, self.max_explore = explore, alpha, clock, max_explore
-        # per class: [us per work: plain, parallel], [calls timed: plain, parallel], calls, re-try interval, next re-try
-        self.stats: dict[tuple[str, int], list] = {}
+        self.stats: dict[tuple[str, int], ClassStats] = {}
 
     def run(self, name: str, work: float, serial, parallel, args: tuple):
         key = (name, max(0, int(work)).bit_length())
         entry = self.stats.get(key)
         if entry is None:
-            entry = self.stats[key] = [[None, None], [0, 0], 0, self.explore, 0]
-        rate, seen = entry[0], entry[1]
-        entry[2] += 1
+            entry = self.stats[key] = ClassStats(interval=self.explore)
+        rate, timed = entry.rate, entry.timed
+        entry.calls += 1
         best = retry = None
-        if seen[1] < 2:
+        if timed[1] < 2:
             use = 1  # the parallel variant first (a warm-up compiles it)
-        elif seen[0] < 2:
+        elif timed[0] < 2:
             use = 0
         else:
-            if not entry[4]:
-                entry[4] = entry[2] + entry[3]
+            if not entry.next_retry:
+                entry.next_retry = entry.calls + entry.interval
             best = use = 1 if rate[1] <= rate[0] else 0
-            if entry[2] >= entry[4]:
+            if entry.calls >= entry.next_retry:
                 use, retry = 1 - best, True
         start = self.clock()
         out = (parallel if use else serial)(*args)
         elapsed = (self.clock() - start) / max(work, 1e-9)
         if retry:  # a re-try that beats the variant in use is repeated soon, else later and later
-            entry[3] = self.explore if elapsed < rate[best] else min(2 * entry[3], self.max_explore)
-            entry[4] = entry[2] + entry[3]
-        if seen[use]:
+            entry.interval = self.explore if elapsed < rate[best] else min(2 * entry.interval, self.max_explore)
+            entry.next_retry = entry.calls + entry.interval
+        if timed[use]:
             old = rate[use]
             rate[use] = elapsed if old is None else old + self.alpha * (elapsed - old)
-        seen[use] += 1
+        timed[use] += 1
         return out
 
     def parallel_share(self) -> dict[tuple[str, int], bool]:
         """Per (kernel, size class) measured on both variants: whether the parallel one is in use."""
-        return {k: v[0][1] <= v[0][0] for k, v in self.stats.items() if None not in v[0]}
+        return {k: v.rate[1] <= v.rate[0] for k, v in self.stats.items() if None not in v.rate}
 
 
 # set_adaptive(False) or UGE_MPC_ADAPTIVE_THREADS=0: the parallel variant whenever _parallel allows it.
@@ -342,23 +356,113 @@ def covariance_recursion(states, controls, dt, qx, qy, qth, out):
 
 
 # -- pairwise Bhattacharyya --------------------------------------------------------------------
+# Per pair (candidate, particle) the kernel runs two loops over the steps: a branch-free one that
+# LLVM vectorises (4 steps per AVX2 instruction: the mean covariance, its cofactors, determinant
+# and quadratic form, i.e. every per-step term) and the sequential sum of those terms with one
+# log per DET_CHUNK steps, in the order the scalar formula always had (so the same bits: the sum is
+# not reassociated, no fused multiply-add). The operands are packed component-major, steps
+# contiguous (unit-stride loads), and pre-scaled: 0.5 * (a + b) == 0.5 a + 0.5 b and
+# 0.25 * (a + b) == 0.25 a + 0.25 b exactly when the halves are normal numbers (a power-of-two
+# scaling commutes with rounding), which _packed_normal checks; inputs outside that range, and
+# heading differences beyond the in-range angle wrap, take the scalar formula (_pair_scalar).
+PACKED = 10  # rows of a packed trajectory: 0.5 * covariance (6), mean (3), 0.25 * log det
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+_WRAP_LIMIT = 2.0 * _TWO_PI  # |pi - dth| below it: the wrap of Python's % without fmod
+
+
+@njit(inline="always", fastmath=False, error_model=ERRORS)
+def _packed_normal(v):
+    """v may be halved and summed in place of 0.5 * (a + b): zero or a normal, not huge number."""
+    return v == 0.0 or 1e-300 <= abs(v) <= 1e300
+
+
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
-def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    """Pair i of the flattened (G, M, N) grid; the sum over steps stays in this one item.
-    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
-    cands, steps = c_means.shape[1], c_means.shape[2]
-    parts = means.shape[0]
-    g = i // (cands * parts)
-    m = (i // parts) % cands
-    n = i % parts
-    if skip >= 0 and n == g + skip:
-        out[g, m, n] = np.nan
-        return
+def _pack_trajectory(means, covs, logdet, out):
+    """One trajectory's means (T1, 3), covariances (T1, 6), log dets (T1,) -> out (PACKED, T1);
+    False if a value is outside the range where the pre-scaled sums are exact (or not finite)."""
+    ok = True
+    for t in range(means.shape[0]):
+        for k in range(6):
+            v = covs[t, k]
+            ok &= _packed_normal(v)
+            out[k, t] = 0.5 * v
+        for k in range(3):
+            out[6 + k, t] = means[t, k]
+        v = logdet[t]
+        ok &= abs(v) <= 1e300
+        out[9, t] = 0.25 * v
+    return ok
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pack_particles(means, covs, logdet, out):
+    ok = True
+    for n in range(means.shape[0]):
+        ok &= _pack_trajectory(means[n], covs[n], logdet[n], out[n])
+    return ok
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_terms(a, b, term, dets):
+    """Steps of one pair of packed trajectories: term[t] = 1/4 (log|S_a| + log|S_b|) - 1/8 dmu^T
+    S^-1 dmu and dets[t] = |S| (S = (S_a + S_b) / 2), each by the scalar formula's expressions.
+    Branch-free (vectorised); returns how many steps need the general angle wrap (then the
+    caller takes the scalar formula)."""
+    bad = 0
+    for t in range(a.shape[1]):
+        xx = a[0, t] + b[0, t]
+        yy = a[1, t] + b[1, t]
+        tt = a[2, t] + b[2, t]
+        xy = a[3, t] + b[3, t]
+        xt = a[4, t] + b[4, t]
+        yt = a[5, t] + b[5, t]
+        k_xx = yy * tt - yt * yt
+        k_yy = xx * tt - xt * xt
+        k_tt = xx * yy - xy * xy
+        k_xy = xt * yt - xy * tt
+        k_xt = xy * yt - xt * yy
+        k_yt = xy * xt - xx * yt
+        det = xx * k_xx + xy * k_xy + xt * k_xt
+        dx = a[6, t] - b[6, t]
+        dy = a[7, t] - b[7, t]
+        d = a[8, t] - b[8, t]
+        # pi - ((pi - d) % 2 pi) as numba computes it (fmod, then + 2 pi if negative) for
+        # |pi - d| < 4 pi, where fmod is one exact subtraction (Sterbenz); beyond: counted.
+        x = _PI - d
+        f = x - _TWO_PI if x >= _TWO_PI else (x + _TWO_PI if x <= -_TWO_PI else x)
+        mod = f + _TWO_PI if f < 0.0 else f
+        dth = _PI - mod if (d > _PI or d <= -_PI) else d
+        bad += 1 if abs(x) >= _WRAP_LIMIT else 0
+        quad = (k_xx * dx * dx + k_yy * dy * dy + k_tt * dth * dth
+                + 2.0 * (k_xy * dx * dy + k_xt * dx * dth + k_yt * dy * dth)) / det
+        term[t] = (a[9, t] + b[9, t]) - 0.125 * quad
+        dets[t] = det
+    return bad
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_sum(term, dets):
+    """The scalar formula's sum over steps of _pair_terms' output: the same order, the same logs."""
+    total = 0.0
+    det_product = 1.0  # one log per DET_CHUNK steps instead of one per step
+    for t in range(term.shape[0]):
+        total += term[t]
+        det_product *= dets[t]
+        if t % DET_CHUNK == DET_CHUNK - 1:
+            total -= 0.5 * math.log(det_product)
+            det_product = 1.0
+    return total - 0.5 * math.log(det_product)  # the last, partial chunk
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pair_scalar(g, m, n, c_means, c_covs, c_logdet, means, covs, logdet):
+    """log BC of candidate (g, m) and particle n by the scalar formula (any input: the reference)."""
     two_pi = 2.0 * math.pi
     pi = math.pi
     total = 0.0
-    det_product = 1.0  # one log per DET_CHUNK steps instead of one per step
-    for t in range(steps):
+    det_product = 1.0
+    for t in range(c_means.shape[2]):
         xx = 0.5 * (c_covs[g, m, t, 0] + covs[n, t, 0])
         yy = 0.5 * (c_covs[g, m, t, 1] + covs[n, t, 1])
         tt = 0.5 * (c_covs[g, m, t, 2] + covs[n, t, 2])
@@ -384,20 +488,40 @@ def _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
         if t % DET_CHUNK == DET_CHUNK - 1:
             total -= 0.5 * math.log(det_product)
             det_product = 1.0
-    out[g, m, n] = total - 0.5 * math.log(det_product)
+    return total - 0.5 * math.log(det_product)
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
-def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    for i in range(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
+def _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    """Candidate r of the flattened (G, M) grid against every particle: one item of the kernel.
+    ``skip`` >= 0: the pairs n == g + skip are not computed (NaN), the caller masks them."""
+    cands, steps = c_means.shape[1], c_means.shape[2]
+    g = r // cands
+    m = r % cands
+    own = np.empty((PACKED, steps))
+    fast = _pack_trajectory(c_means[g, m], c_covs[g, m], c_logdet[g, m], own) and packed_ok
+    term = np.empty(steps)
+    dets = np.empty(steps)
+    for n in range(means.shape[0]):
+        if skip >= 0 and n == g + skip:
+            out[g, m, n] = np.nan
+        elif fast and _pair_terms(own, packed[n], term, dets) == 0:
+            out[g, m, n] = _pair_sum(term, dets)
+        else:
+            out[g, m, n] = _pair_scalar(g, m, n, c_means, c_covs, c_logdet, means, covs, logdet)
+
+
+@njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
+def _pairs_serial(c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    for r in range(c_means.shape[0] * c_means.shape[1]):
+        _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out)
     return out
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS, parallel=True)
-def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, skip, out):
-    for i in prange(c_means.shape[0] * c_means.shape[1] * means.shape[0]):
-        _pair_one(i, c_means, c_covs, c_logdet, means, covs, logdet, skip, out)
+def _pairs_parallel(c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out):
+    for r in prange(c_means.shape[0] * c_means.shape[1]):
+        _pair_row(r, c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, skip, out)
     return out
 
 
@@ -405,13 +529,16 @@ def pairwise_log_bc(c_means, c_covs, c_logdet, means, covs, logdet, out, skip=-1
     """log BC between every candidate (G, M) and every particle (N,), summed over steps.
 
     c_means (G, M, T1, 3), c_covs (G, M, T1, 6), c_logdet (G, M, T1); means (N, T1, 3),
-    covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya.
+    covs (N, T1, 6), logdet (N, T1) -> out (G, M, N). Same formula as gaussian.log_bhattacharyya,
+    the same bits as the scalar kernel (_pair_scalar) for every pair.
     ``skip`` >= 0 leaves out (NaN) the pairs n == g + skip: UGE's candidates of particle g + 1
     against that particle itself, which its selection masks (1/N of the work).
     """
+    packed = np.empty((means.shape[0], PACKED, means.shape[1]))
+    packed_ok = bool(_pack_particles(means, covs, logdet, packed))  # once per call, shared by every candidate
     work = c_means.shape[0] * c_means.shape[1] * means.shape[0] * c_means.shape[2] * US_PER_PAIR_STEP
     return _dispatch("pairwise", work, _pairs_serial, _pairs_parallel,
-                     c_means, c_covs, c_logdet, means, covs, logdet, int(skip), out)
+                     c_means, c_covs, c_logdet, means, covs, logdet, packed, packed_ok, int(skip), out)
 
 
 @njit(cache=True, nogil=True, fastmath=False, error_model=ERRORS)
