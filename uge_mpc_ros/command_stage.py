@@ -9,7 +9,11 @@ In the role of Nav2's velocity_smoother and collision_monitor, ROS-free:
 - the collision monitor (``safety_time`` > 0): the command, held for ``safety_time`` (the
   reaction time) and then braked at ``max_decel`` to a stop with the steering held, must keep
   the footprint off the mapped obstacles; if not, the vehicle brakes at ``emergency_decel``;
-- the e-stop: while latched, the same emergency braking, to zero.
+- the e-stop: while latched, the same emergency braking, to zero;
+- a recovery that may reverse although the vehicle may not (``reverse_speed`` > 0,
+  ``recovery_reverse``): while ``recovering`` (and while such a reverse is braked out) the range
+  reaches down to ``-reverse_speed``; the rate limits and the monitor apply as to any command
+  (the monitor rolls reverse commands out backwards, never clipped to a standstill).
 
 The monitor commands ``emergency_decel`` but counts only on ``max_decel``: that is what the
 vehicle is known to brake at (the ESC without wheel slip; the simulated plant brakes no harder,
@@ -30,6 +34,7 @@ import numpy as np
 from .actuator import ActuatorModel
 from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
+from .recovery import leaves_contact, reversing_vehicle
 
 
 @dataclass(frozen=True)
@@ -42,12 +47,17 @@ class ShapedCommand:
 
 
 class CommandStage:
-    def __init__(self, vehicle: VehicleConfig, period: float, model_dt: float, safety_time: float = 0.0) -> None:
+    def __init__(self, vehicle: VehicleConfig, period: float, model_dt: float, safety_time: float = 0.0,
+                 reverse_speed: float = 0.0) -> None:
         self.vehicle = vehicle
         self.period = float(period)
         self.model_dt = float(model_dt)
         self.safety_time = float(safety_time)
         self.actuator = ActuatorModel(vehicle, model_dt)
+        # The range of what may be executed: the vehicle's, or reaching back to -reverse_speed
+        # for a recovery of a forward-only planner (prediction and monitor roll out with it).
+        self.motion_vehicle = reversing_vehicle(vehicle, reverse_speed)
+        self.reverse_actuator = ActuatorModel(self.motion_vehicle, model_dt)
         self.previous = np.zeros(2)  # the command published last
         self.emergency_stops = 0
 
@@ -56,9 +66,10 @@ class CommandStage:
         self.previous = np.zeros(2) if command is None else np.asarray(command, float).copy()
 
     def shape(self, requested: np.ndarray, pose: np.ndarray | None = None, costmap: Costmap | None = None,
-              e_stop: bool = False, stop: bool = False) -> ShapedCommand:
+              e_stop: bool = False, stop: bool = False, recovering: bool = False) -> ShapedCommand:
         """The command to publish for ``requested``; ``stop``: an ordinary stop (no goal, stale
-        input, goal reached, no solution), braked at max_decel on the arc it is on (steering held)."""
+        input, goal reached, no solution), braked at max_decel on the arc it is on (steering held);
+        ``recovering``: a recovery's reverse command, within ``-reverse_speed`` (see the module)."""
         requested = np.asarray(requested, dtype=float)
         reason = ""
         if requested.shape != (2,) or not np.isfinite(requested).all():
@@ -68,23 +79,35 @@ class CommandStage:
         emergency = e_stop
         if e_stop:
             reason = "e-stop"
-        command = self.actuator.feasible_step(self.previous, requested, self.period)
+        actuator = self.reverse_actuator if recovering or self.previous[0] < 0.0 else self.actuator
+        if not recovering and self.previous[0] < 0.0 and self.vehicle.speed_low >= 0.0:
+            requested = np.array([max(requested[0], 0.0), requested[1]])  # only a recovery reverses
+        command = actuator.feasible_step(self.previous, requested, self.period)
         if (not emergency and self.safety_time > 0 and pose is not None and costmap is not None
-                and command[0] != 0.0 and self.stopping_path_collides(pose, command, costmap)):
+                and command[0] != 0.0 and self.stopping_path_collides(pose, command, costmap, recovering)):
             emergency, reason = True, f"collision monitor: braking at {self.vehicle.emergency_decel:g} m/s^2"
         if emergency:
             self.emergency_stops += 1
             stop = np.array([0.0, self.previous[1]])  # brake with the steering held
-            command = self.actuator.feasible_step(self.previous, stop, self.period,
-                                                  decel=self.vehicle.emergency_decel)
+            command = actuator.feasible_step(self.previous, stop, self.period, decel=self.vehicle.emergency_decel)
         accel = self._acceleration_limit(command, emergency)
         self.previous = command
         return ShapedCommand(command, accel, self.vehicle.max_steer_rate, emergency, reason)
 
-    def stopping_path_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap) -> bool:
+    def refuses(self, pose: np.ndarray, requested: np.ndarray, costmap: Costmap) -> bool:
+        """Would the monitor brake instead of publishing ``requested`` now? (No state changes.)"""
+        if self.safety_time <= 0:
+            return False
+        command = self.actuator.feasible_step(self.previous, np.asarray(requested, float), self.period)
+        return bool(command[0] != 0.0 and self.stopping_path_collides(pose, command, costmap))
+
+    def stopping_path_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap,
+                               recovering: bool = False) -> bool:
         """Would ``command``, held for ``safety_time`` and then braked at ``max_decel`` with the
-        steering held, put the footprint on a mapped obstacle?"""
-        return bool(costmap.collides(self.stopping_path(pose, command)).any())
+        steering held, put the footprint on a mapped obstacle? A recovery stopped against an
+        obstacle may back out of the contact (``recovery.leaves_contact``), no more."""
+        hits = costmap.collides(self.stopping_path(pose, command))
+        return not leaves_contact(hits) if recovering else bool(hits.any())
 
     def stopping_path(self, pose: np.ndarray, command: np.ndarray) -> np.ndarray:
         """The states (N, 3) the monitor checks for ``command`` from ``pose``: held for
@@ -98,7 +121,7 @@ class CommandStage:
         speeds = np.concatenate([np.full(reaction, speed),
                                  np.sign(speed) * np.maximum(abs(speed) - decel * dt * np.arange(1, braking + 1), 0.0)])
         controls = np.column_stack([speeds, np.full(speeds.size, command[1])])
-        return BicycleModel(self.vehicle, dt).rollout(np.asarray(pose, float), controls[None])[0, 1:]
+        return BicycleModel(self.motion_vehicle, dt).rollout(np.asarray(pose, float), controls[None])[0, 1:]
 
     def _acceleration_limit(self, command: np.ndarray, emergency: bool) -> float:
         if emergency:

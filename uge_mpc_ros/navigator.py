@@ -42,10 +42,11 @@ from .param_meta import group, param
 # WAITING, STALE_ODOM and STALE_SCAN; they, Scan and the GOAL_* checks are importable from here.
 DRIVING, REACHED, NO_GOAL, NO_SOLUTION, ERROR, E_STOP = (
     "driving", "reached", "no_goal", "no_solution", "error", "e_stop")
-RECOVERING = "recovering"  # backing up after a persistent no_solution (the only non-driving motion)
+RECOVERING = "recovering"  # backing up after a persistent no_solution or a hold (the only non-driving motion)
 STUCK = "stuck"  # no solution and no recovery left: held at zero (diagnostics: ERROR)
 _PURSUING = (DRIVING, NO_SOLUTION, RECOVERING, STUCK)  # the progress checker runs through these
 _NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than drive into it
+_STANDSTILL_PLAN = 0.05  # m/s: a plan asking less than this does not move the truck (a hold)
 
 
 @dataclass(frozen=True)
@@ -92,11 +93,23 @@ class NavigatorConfig:
     recovery_after: float = field(default=1.0, metadata=param(
         "s of persistent no_solution before backing up (or 'stuck'); 0 = never", unit="s", range=(0.0, 60.0)))
     recovery_time: float = field(default=1.0, metadata=param(
-        "s of backing up per recovery (needs vehicle.allow_reverse)", unit="s", range=(0.01, 10.0)))
+        "s of backing up per recovery (needs vehicle.allow_reverse or recovery_reverse)", unit="s",
+        range=(0.01, 10.0)))
     recovery_speed: float = field(default=0.3, metadata=param(
         "backing-up speed of a recovery (m/s)", unit="m/s", range=(0.01, 5.0)))
     recovery_attempts: int = field(default=2, metadata=param(
         "recoveries per goal before the status is 'stuck'", range=(0, 100)))
+    # A forward-only planner (vehicle.allow_reverse false) may still back up to recover, as
+    # Nav2's BackUp does: a short, checked reverse at recovery_speed. Off here (the paper's
+    # tables); on in the vehicle file (config/uge_mpc.yaml, issue 11's dead end).
+    recovery_reverse: bool = field(default=False, metadata=param(
+        "a recovery may back up (at recovery_speed, the way back checked on the local map) although "
+        "vehicle.allow_reverse is false"))
+    # A truck stopped by the collision monitor facing an obstacle, or whose plan stands still,
+    # drives "fine" forever: recover from that too (only acts when the truck can reverse).
+    recovery_on_hold: bool = field(default=True, metadata=param(
+        "also recover when the truck has stood still recovery_after s while driving to the goal and its plan "
+        "cannot move it (collision monitor refuses it, or it stands still); needs a way to reverse"))
     # Progress checker (progress.py): distance to the goal not reduced by required_distance in
     # time_allowance -> no_progress in diagnostics, sampling noise x explore_gain meanwhile.
     progress: ProgressConfig = field(default=ProgressConfig(), metadata=group("progress."))
@@ -130,7 +143,8 @@ class NavigatorConfig:
 
     @property
     def recovery(self) -> RecoveryConfig:
-        return RecoveryConfig(self.recovery_after, self.recovery_time, self.recovery_speed, self.recovery_attempts)
+        return RecoveryConfig(self.recovery_after, self.recovery_time, self.recovery_speed, self.recovery_attempts,
+                              self.recovery_reverse, self.recovery_on_hold)
 
     @property
     def period(self) -> float:
@@ -234,6 +248,9 @@ class Navigator:
         self.misses = 0
         self.no_solution = 0
         self.safety_stops = 0
+        self.recoveries = {"no_solution": 0, "hold": 0}  # escapes started, by trigger
+        self._still_since_ns: int | None = None  # driving to the goal at a published standstill since
+        self._monitor_held = False  # the collision monitor braked and the truck has not moved on since
         self.estop = False  # latched by the node's e-stop inputs: every cycle commands zero
 
     # -- what the node, replay and the tests read ------------------------------------------------
@@ -378,9 +395,10 @@ class Navigator:
         out.requested = out.command
         out.command_in_effect = self.stage.previous.copy()  # the rate limits start here (replay resets to it)
         shaped = self.stage.shape(out.command, out.pose, out.costmap, e_stop=out.status == E_STOP,
-                                  stop=out.status not in (DRIVING, RECOVERING))
+                                  stop=out.status not in (DRIVING, RECOVERING), recovering=out.status == RECOVERING)
         if shaped.emergency:
             self.safety_stops += 1
+        self._track_standstill(now_ns, out.status, shaped.command, shaped.emergency and out.status != E_STOP)
         out.command, out.emergency = shaped.command, shaped.emergency
         out.acceleration, out.steering_rate = shaped.acceleration, shaped.steering_rate
         out.compute_s = time.perf_counter() - start
@@ -417,19 +435,25 @@ class Navigator:
             self.controller.shift()
         command = plan.command
         reason = self._no_solution(plan, costmap)
+        action = None
         if reason is not None:
             self.no_solution += 1
             self._faults.append(reason)
             action = self.recovery.no_solution(now_ns, nav.recovery, self.settings.vehicle, self.settings.controller.dt,
                                                pose, costmap)
+        else:
+            self.recovery.solved()
+            action = self._hold(now_ns, command, pose, costmap)
+        if action is not None:
             if action.note:
                 self._faults.append(action.note)
+            if action.kind == "reverse" and action.note.startswith("recovery "):
+                self.recoveries[self.recovery.cause] += 1
             status = {"wait": NO_SOLUTION, "reverse": RECOVERING, "stuck": STUCK}[action.kind]
             return Cycle(now_ns, status, action.command, rollouts=plan.rollouts, best_cost=plan.cost,
                          goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                          pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                          no_progress=no_progress)
-        self.recovery.solved()
         if nav.goal_approach and self.settings.vehicle.actuator_limits:
             # The cost stops counting at the goal region, so plans arrive at full speed; cap the
             # speed so that a stop at max_decel ends at the goal instead of metres past it.
@@ -439,6 +463,38 @@ class Navigator:
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                      pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                      no_progress=no_progress)
+
+    def _track_standstill(self, now_ns: int, status: str, published: np.ndarray, monitor: bool) -> None:
+        """The hold clock: cycles driving to the goal (or stuck) at a published standstill."""
+        moving = published[0] != 0.0
+        if monitor:
+            self._monitor_held = True
+        elif moving:
+            self._monitor_held = False
+        if status in (DRIVING, STUCK) and not moving:
+            if self._still_since_ns is None:
+                self._still_since_ns = now_ns
+        else:
+            self._still_since_ns = None
+
+    def _hold(self, now_ns: int, command: np.ndarray, pose: np.ndarray, costmap: Costmap):
+        """A feasible plan that cannot move the truck standing still: recovery's turn (None:
+        the plan drives). The cause (collision monitor or a standstill plan) goes to diagnostics."""
+        nav = self.settings.navigator
+        held_s, why = 0.0, ""
+        if not self.recovery.escaping_hold:
+            if self._still_since_ns is None or self.stage.previous[0] != 0.0:
+                return None
+            if self.stage.refuses(pose, command, costmap):
+                why = "held by the collision monitor"
+            elif abs(float(command[0])) < _STANDSTILL_PLAN:
+                why = ("held by the collision monitor, the plan a standstill" if self._monitor_held
+                       else "standing still: the plan does not move")
+            else:
+                return None
+            held_s = (now_ns - self._still_since_ns) * 1e-9
+        return self.recovery.held(now_ns, held_s, why, nav.recovery, self.settings.vehicle,
+                                  self.settings.controller.dt, pose, costmap)
 
     def _check_progress(self, now_ns: int, distance: float) -> bool:
         """The progress checker's verdict; its reaction: the controller samples wider (and, with
@@ -473,7 +529,7 @@ class Navigator:
         command = self.stage.previous  # what was published last, hence executing now
         if steps == 0 or not command[0]:
             return pose
-        model = BicycleModel(self.settings.vehicle, latency_s / steps)
+        model = BicycleModel(self.stage.motion_vehicle, latency_s / steps)  # a recovery may reverse
         for _ in range(steps):
             pose = model.step(pose, command)
         return pose
@@ -511,8 +567,9 @@ class Navigator:
 
     @staticmethod
     def _make_stage(settings: NavigatorSettings) -> CommandStage:
-        return CommandStage(settings.vehicle, settings.navigator.period, settings.controller.dt,
-                            settings.navigator.safety_time)
+        nav = settings.navigator
+        return CommandStage(settings.vehicle, nav.period, settings.controller.dt, nav.safety_time,
+                            reverse_speed=nav.recovery_speed if nav.recovery_reverse else 0.0)
 
     @staticmethod
     def _make_controller(settings: NavigatorSettings) -> Controller:

@@ -1,16 +1,28 @@
-"""What to do when the planner finds no drivable plan for a while, ROS-free.
+"""What to do when the truck cannot go on toward the goal, ROS-free (the role of Nav2's BackUp).
 
-A short, bounded escape: after ``after_s`` of consecutive ``no_solution`` cycles the vehicle
-backs up straight for ``reverse_s`` at ``speed`` (only if the vehicle may reverse and the path
-behind is free on the local map); a feasible plan ends it at once. After ``attempts`` escapes
-for the same goal, or when reversing is not possible, the vehicle holds still and reports
-``stuck`` until a plan is feasible again or a new goal comes.
+A short, bounded escape: backing up straight for ``reverse_s`` at ``speed``, only if the way
+back is free on the local map (the footprint along the whole way, not a point). Two triggers:
+
+- ``no_solution``: after ``after_s`` of consecutive ``no_solution`` cycles; a feasible plan ends
+  that escape at once;
+- a hold (``on_hold``): the truck has stood still for ``after_s`` while driving to the goal and
+  the plan cannot move it (the collision monitor refuses its command, or the plan is a
+  standstill). The planner thinks such plans feasible, so a feasible plan does not end this
+  escape: it runs its ``reverse_s`` unless the way back becomes blocked.
+
+Reversing needs ``vehicle.allow_reverse`` (then ``v_min`` bounds the speed) or, for a planner
+that is forward-only, ``reverse`` (``recovery_reverse``): the escape alone may then command
+``-speed``, as Nav2's BackUp reverses a robot whose planner never does. After ``attempts``
+escapes for the same goal, or when the way back is blocked, the status is ``stuck``: held at
+zero until a plan is feasible (and, for a hold, movable) again or a new goal comes. Without any
+way to reverse, a persistent no_solution is ``stuck`` and a hold changes nothing (the paper's
+forward-only truck, as before).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -18,14 +30,17 @@ from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
 
 _NS = 1_000_000_000
+NO_SOLUTION_CAUSE, HOLD_CAUSE = "no_solution", "hold"
 
 
 @dataclass(frozen=True)
 class RecoveryConfig:
-    after_s: float = 1.0  # s of consecutive no_solution before recovering; 0 = never
+    after_s: float = 1.0  # s of consecutive no_solution (or of a hold) before recovering; 0 = never
     reverse_s: float = 1.0  # s of backing up per attempt
-    speed: float = 0.3  # m/s backwards (limited by the vehicle's v_min)
+    speed: float = 0.3  # m/s backwards (limited by the vehicle's v_min when it may reverse)
     attempts: int = 2  # escapes per goal before "stuck"
+    reverse: bool = False  # the escape may reverse although vehicle.allow_reverse is false
+    on_hold: bool = True  # also escape from a hold (only acts when the truck can reverse)
 
     def __post_init__(self) -> None:
         if not (0.0 <= self.after_s <= 60.0):
@@ -36,6 +51,9 @@ class RecoveryConfig:
             raise ValueError(f"recovery_speed={self.speed!r} m/s must be in (0, 5]")
         if not (0 <= self.attempts <= 100):
             raise ValueError(f"recovery_attempts={self.attempts!r} must be in [0, 100]")
+        for name in ("reverse", "on_hold"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"recovery_{name}={getattr(self, name)!r} must be true or false")
 
 
 @dataclass(frozen=True)
@@ -45,6 +63,22 @@ class Action:
     note: str = ""
 
 
+def reverse_command(config: RecoveryConfig, vehicle: VehicleConfig) -> np.ndarray:
+    """The escape's command: -speed (bounded by v_min when the vehicle may reverse), or zero
+    when it may not and ``config.reverse`` is off."""
+    if vehicle.allow_reverse:
+        return np.array([max(-config.speed, min(vehicle.speed_low, 0.0)), 0.0])
+    return np.array([-config.speed if config.reverse else 0.0, 0.0])
+
+
+def reversing_vehicle(vehicle: VehicleConfig, speed: float) -> VehicleConfig:
+    """``vehicle`` with the range of a recovery that may reverse at ``speed`` although the
+    vehicle may not (its rollouts would otherwise clip the reverse command to a standstill)."""
+    if vehicle.allow_reverse or speed <= 0.0:
+        return vehicle
+    return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -float(speed)))
+
+
 class Recovery:
     def __init__(self) -> None:
         self.reset()
@@ -52,12 +86,21 @@ class Recovery:
     def reset(self) -> None:
         """A new goal or a new odometry track: a fresh start."""
         self.attempts = 0
+        self.cause: str | None = None  # what started the escape under way
         self.solved()
 
     def solved(self) -> None:
-        """A feasible plan: any escape ends, the no-solution clock restarts."""
+        """A feasible plan: a no_solution escape ends, the no-solution clock restarts (an escape
+        from a hold runs on: see :meth:`held`)."""
         self._since_ns: int | None = None
-        self._reverse_until_ns: int | None = None
+        if self.cause != HOLD_CAUSE:
+            self._reverse_until_ns: int | None = None
+            self.cause = None
+
+    @property
+    def escaping_hold(self) -> bool:
+        """An escape from a hold is under way."""
+        return self.cause == HOLD_CAUSE and self._reverse_until_ns is not None
 
     def no_solution(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float,
                     pose: np.ndarray, costmap: Costmap) -> Action:
@@ -65,32 +108,60 @@ class Recovery:
         if self._since_ns is None:
             self._since_ns = now_ns
         if self._reverse_until_ns is not None:
-            if now_ns < self._reverse_until_ns:
-                command = self._reverse(config, vehicle)
-                if _clear_behind(pose, command, (self._reverse_until_ns - now_ns) / _NS, vehicle, dt, costmap):
-                    return Action("reverse", command, "recovery: reversing")
-                self._reverse_until_ns = None
-                return Action("stuck", zero, "stuck: the way back is blocked on the local map")
-            self._reverse_until_ns = None  # done: try planning again, count afresh
-            self._since_ns = now_ns
+            action = self._continue(now_ns, config, vehicle, dt, pose, costmap)
+            if action is not None:
+                return action
+            self._since_ns = now_ns  # done: try planning again, count afresh
         waited = (now_ns - self._since_ns) / _NS
         if config.after_s == 0.0 or waited < config.after_s:
             return Action("wait", zero)
+        return self._escape(now_ns, config, vehicle, dt, pose, costmap, NO_SOLUTION_CAUSE,
+                            f"no solution for {waited:.1f} s")
+
+    def held(self, now_ns: int, held_s: float, why: str, config: RecoveryConfig, vehicle: VehicleConfig,
+             dt: float, pose: np.ndarray, costmap: Costmap) -> Action | None:
+        """The truck has stood still ``held_s`` s while driving to the goal and its plan cannot
+        move it (``why``). An escape from a hold under way goes on; else one starts after
+        ``after_s``. None: nothing to do (not yet, off, or no way to reverse): the plan drives."""
+        if self.escaping_hold:
+            action = self._continue(now_ns, config, vehicle, dt, pose, costmap)
+            if action is not None:
+                return action
+        if (config.after_s == 0.0 or not config.on_hold or held_s < config.after_s
+                or reverse_command(config, vehicle)[0] >= 0.0):
+            return None
+        return self._escape(now_ns, config, vehicle, dt, pose, costmap, HOLD_CAUSE, f"{why} for {held_s:.1f} s")
+
+    def _continue(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float,
+                  pose: np.ndarray, costmap: Costmap) -> Action | None:
+        """The escape under way: reversing while its time lasts and the rest of the way back is
+        free; None when it is over."""
+        if now_ns < self._reverse_until_ns:
+            command = reverse_command(config, vehicle)
+            if _clear_behind(pose, command, (self._reverse_until_ns - now_ns) / _NS,
+                             reversing_vehicle(vehicle, config.speed), dt, costmap):
+                return Action("reverse", command, "recovery: reversing")
+            self._reverse_until_ns, self.cause = None, None
+            return Action("stuck", np.zeros(2), "stuck: the way back is blocked on the local map")
+        self._reverse_until_ns, self.cause = None, None
+        return None
+
+    def _escape(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float, pose: np.ndarray,
+                costmap: Costmap, cause: str, why: str) -> Action:
+        zero = np.zeros(2)
         if self.attempts >= config.attempts:
-            return Action("stuck", zero, f"stuck: no solution for {waited:.1f} s after {self.attempts} recoveries")
-        command = self._reverse(config, vehicle)
+            return Action("stuck", zero, f"stuck: {why} after {self.attempts} recoveries")
+        command = reverse_command(config, vehicle)
         if command[0] >= 0.0:
-            return Action("stuck", zero, f"stuck: no solution for {waited:.1f} s and reversing is not allowed")
-        if not _clear_behind(pose, command, config.reverse_s, vehicle, dt, costmap):
-            return Action("stuck", zero, f"stuck: no solution for {waited:.1f} s and the way back is blocked")
+            return Action("stuck", zero, f"stuck: {why} and reversing is not allowed "
+                                         f"(vehicle.allow_reverse and recovery_reverse are false)")
+        if not _clear_behind(pose, command, config.reverse_s, reversing_vehicle(vehicle, config.speed), dt, costmap):
+            return Action("stuck", zero, f"stuck: {why} and the way back is blocked")
         self.attempts += 1
+        self.cause = cause
         self._reverse_until_ns = now_ns + int(config.reverse_s * _NS)
         return Action("reverse", command, f"recovery {self.attempts}/{config.attempts}: reversing "
-                                          f"{config.reverse_s:g} s after {waited:.1f} s without a solution")
-
-    @staticmethod
-    def _reverse(config: RecoveryConfig, vehicle: VehicleConfig) -> np.ndarray:
-        return np.array([max(-config.speed, min(vehicle.speed_low, 0.0)), 0.0])
+                                          f"{config.reverse_s:g} s at {-command[0]:g} m/s after {why}")
 
 
 def _clear_behind(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle: VehicleConfig, dt: float,
@@ -99,8 +170,16 @@ def _clear_behind(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle
     contact may move out of it (the hits must be a prefix that ends before the last state)."""
     steps = max(1, math.ceil(horizon / dt))
     model = BicycleModel(vehicle, horizon / steps)
-    states = model.rollout(np.asarray(pose, float), np.broadcast_to(command, (1, steps, 2)))[0]
-    hits = costmap.collides(states)
+    states = model.rollout(np.asarray(pose, float), np.broadcast_to(model.clip(command), (1, steps, 2)))[0]
+    return leaves_contact(costmap.collides(states))
+
+
+def leaves_contact(hits: np.ndarray) -> bool:
+    """Collision flags along a way back: free, or in contact only at its start (a footprint
+    stopped against an obstacle may back out of it; once free it must stay free)."""
+    hits = np.asarray(hits, bool)
+    if hits.size == 0 or not hits.any():
+        return True
     if hits[-1]:
         return False
     free = np.flatnonzero(~hits)

@@ -76,6 +76,15 @@ class SimResult:
     plans: list[Plan] = field(default_factory=list)
 
 
+def plant_vehicle(vehicle: VehicleConfig) -> VehicleConfig:
+    """The simulated truck's range: its ESC reverses (to -v_max) whatever the controller's
+    ``allow_reverse`` says; what is commanded is the navigator's business (a forward-only
+    planner never commands reverse; a recovery with ``recovery_reverse`` may)."""
+    if vehicle.allow_reverse:
+        return vehicle
+    return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -vehicle.v_max))
+
+
 def navigator_settings(method: str, controller_settings: dict, vehicle: VehicleConfig = VehicleConfig(),
                        cost: CostConfig = CostConfig(), config: SimConfig = SimConfig()) -> NavigatorSettings:
     """The navigator the simulator runs: the method, and the sim's map, LiDAR mount and rate."""
@@ -119,7 +128,7 @@ def simulate(
     lidar = config.lidar
     goal = np.asarray(world.goals[goal_index], float)
     radius = world.goal_radius
-    plant = ActuatorPlant(vehicle, config.model_dt, config.plant,
+    plant = ActuatorPlant(plant_vehicle(vehicle), config.model_dt, config.plant,
                           np.asarray(world.start if start is None else start, float))
     navigator.set_goal(goal)
     states = [plant.state.copy()]
