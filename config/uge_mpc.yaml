@@ -24,6 +24,20 @@
     # the truck is only known to brake at that (issue 11, command_stage.py).
     safety_time: 0.3         # s
     goal_approach: true      # arrive slow enough to stop at the goal at max_decel
+    # Recovery (recovery.py), in the role of Nav2's BackUp: the planner stays forward-only
+    # (vehicle.allow_reverse: false) but a truck that stands still in front of an obstacle (no
+    # solution, the collision monitor refusing every plan, or a standstill plan, for
+    # recovery_after) backs up straight, slowly, the way back checked on the local map with the
+    # footprint. Without it the demo's seed 13 stood 0.12 m from the cup's arm to the time limit
+    # (docs/results/demo_runs/s5_monitor_fix.md). 2 s at 0.5 m/s (~0.9 m) per attempt, up to 4:
+    # the truck needs ~1.2 m in front to turn away from a wall it faces head on (mpc_1, ROS-free,
+    # docs/algorithms-notes.md, "Recovery"); 1 s at 0.3 m/s x 2 was not enough.
+    recovery_reverse: true
+    recovery_on_hold: true
+    recovery_after: 1.0      # s
+    recovery_time: 2.0       # s per attempt
+    recovery_speed: 0.5      # m/s backwards
+    recovery_attempts: 4     # per goal, then "stuck"
     uge:
       num_particles: 6
       iterations: 8
