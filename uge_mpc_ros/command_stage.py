@@ -107,7 +107,7 @@ class CommandStage:
         steering held, put the footprint on a mapped obstacle? A recovery stopped against an
         obstacle may back out of the contact (``recovery.leaves_contact``), no more."""
         hits = costmap.collides(self.stopping_path(pose, command))
-        return not leaves_contact(hits) if recovering else bool(hits.any())
+        return not leaves_contact(hits, end_free=False) if recovering else bool(hits.any())
 
     def stopping_path(self, pose: np.ndarray, command: np.ndarray) -> np.ndarray:
         """The states (N, 3) the monitor checks for ``command`` from ``pose``: held for

@@ -174,12 +174,15 @@ def _clear_behind(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle
     return leaves_contact(costmap.collides(states))
 
 
-def leaves_contact(hits: np.ndarray) -> bool:
+def leaves_contact(hits: np.ndarray, end_free: bool = True) -> bool:
     """Collision flags along a way back: free, or in contact only at its start (a footprint
-    stopped against an obstacle may back out of it; once free it must stay free)."""
+    stopped against an obstacle may back out of it; once free it must stay free). ``end_free``:
+    the way must also end free (the whole escape; the monitor's short stopping path need not)."""
     hits = np.asarray(hits, bool)
     if hits.size == 0 or not hits.any():
         return True
+    if hits.all():
+        return not end_free and bool(hits[0])
     if hits[-1]:
         return False
     free = np.flatnonzero(~hits)
