@@ -99,9 +99,8 @@ def test_the_stage_publishes_a_recovery_reverse_within_the_rate_limits_and_nothi
 
 def test_the_monitor_checks_a_recovery_reverse_backwards():
     """A wall 0.35 m behind the rear axle: reversing at 0.3 m/s for the 0.3 s reaction and braking
-    (0.1 m) puts the rear covering circle (reaching 0.30 m behind the axle) into it, so the monitor brakes; rolled
-    out with the forward-only range the stopping path would not move and the reverse would pass.
-    A truck touching a wall in front may back out of that contact (the 0.1 m stopping path does
+    (0.1 m) puts the rear covering circle (reaching 0.30 m behind the axle) into it, so the monitor
+    brakes. A truck touching a wall in front may back out of that contact (the 0.1 m stopping path does
     not leave it: the monitor accepts that it never enters one)."""
     stage = CommandStage(VEHICLE, 0.1, 0.05, safety_time=0.3, reverse_speed=0.3)
     stage.reset(np.array([-0.3, 0.0]))

@@ -13,7 +13,8 @@ In the role of Nav2's velocity_smoother and collision_monitor, ROS-free:
 - a recovery that may reverse although the vehicle may not (``reverse_speed`` > 0,
   ``recovery_reverse``): while ``recovering`` (and while such a reverse is braked out) the range
   reaches down to ``-reverse_speed``; the rate limits and the monitor apply as to any command
-  (the monitor rolls reverse commands out backwards, never clipped to a standstill).
+  (the monitor rolls reverse commands out backwards; a recovery stopped against an obstacle may
+  back out of the contact, never into a new one).
 
 The monitor commands ``emergency_decel`` but counts only on ``max_decel``: that is what the
 vehicle is known to brake at (the ESC without wheel slip; the simulated plant brakes no harder,
