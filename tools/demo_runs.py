@@ -3,6 +3,13 @@
 Wilson interval, arrival times and paths, as markdown and JSON.
 
     .venv/bin/python tools/demo_runs.py --seeds 0-9 --out out/demo_runs [--bags] [--resume] [-- demo args]
+    .venv/bin/python tools/demo_runs.py --ros-free --seeds 0-19 --out out/demo_rosfree [--set NAME=VALUE]
+
+With --ros-free the same setting runs without DDS (issue 11's dead end, H3): the vehicle params
+file's settings in the ROS-free simulator (``sim/closed_loop.py``, the same ``Navigator``), mpc_1,
+LiDAR seed 0, controller seed = the run's seed, with the demo's timing (the cycle 50 ms after the
+scan, the command 30 ms after the cycle; ``--cycle-delay-ms``, ``--command-delay-ms``). Per run
+also the recoveries by trigger (no_solution / hold); ``--set`` overrides a node parameter.
 
 Each run is the real demo (fake LiDAR + controller nodes over DDS, shared memory only), without a
 bag unless --bags (then OUT/seed_N/bag, for `uge-mpc replay` of a failure cycle by cycle). Per
@@ -41,8 +48,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("out/demo_runs"))
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--bags", action="store_true", help="record a bag per run (OUT/seed_N/bag)")
+    ap.add_argument("--ros-free", action="store_true", help="the ROS-free simulator instead of the DDS demo")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="--ros-free: a parameter")
+    ap.add_argument("--cycle-delay-ms", type=float, default=50.0, help="--ros-free: cycle after the scan")
+    ap.add_argument("--command-delay-ms", type=float, default=30.0, help="--ros-free: command after the cycle")
+    ap.add_argument("--time-limit", type=float, default=60.0, help="--ros-free: simulated s per run")
     ap.add_argument("demo_args", nargs="*", help="after --: passed to uge-mpc demo")
     args = ap.parse_args(argv)
+    if args.ros_free:
+        return ros_free(args)
     args.out.mkdir(parents=True, exist_ok=True)
     settings = {"demo_args": args.demo_args}
     settings_file = args.out / "settings.json"
@@ -89,6 +103,62 @@ def main(argv: list[str] | None = None) -> int:
     print(f"\narrived {cell(len(arrived), len(rows))}; within {TARGET_S:g} s {cell(len(in_time), len(rows))}; "
           f"arrival median {report['arrival_s_median']} s, max {report['arrival_s_max']} s; "
           f"path median {report['path_m_median']} m; failures {report['failures'] or 'none'}")
+    return 0
+
+
+def ros_free(args: argparse.Namespace) -> int:
+    """The demo's setting in the ROS-free simulator, one run per seed."""
+    import numpy as np
+    import yaml
+
+    from uge_mpc_ros.commands.tune import flatten
+    from uge_mpc_ros.navigator import Navigator
+    from uge_mpc_ros.path_metrics import loop_count, path_length, shortest_reference, spl
+    from uge_mpc_ros.ros.params import settings_from_values
+    from uge_mpc_ros.sim.closed_loop import SimConfig, simulate
+    from uge_mpc_ros.world import World, resolve_world_path
+
+    root = Path(__file__).resolve().parents[1]
+    values = flatten(yaml.safe_load((root / "config/uge_mpc.yaml").read_text())["/**"]["ros__parameters"])
+    for item in args.set:
+        name, _, text = item.partition("=")
+        values[name] = yaml.safe_load(text)
+    world = World.load(resolve_world_path("mpc_1"))
+    shortest = shortest_reference(world)
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for seed in _seeds(args.seeds):
+        settings = settings_from_values({**values, "seed": seed})
+        nav = Navigator(settings)
+        sim = SimConfig(time_limit=args.time_limit, safety_time=settings.navigator.safety_time,
+                        cycle_delay=args.cycle_delay_ms / 1000.0, command_delay=args.command_delay_ms / 1000.0)
+        r = simulate(world, nav, config=sim, seed=0)
+        driven = path_length(r.states)
+        outcome = {"goal": "arrived", "collision": "collided", "time_limit": "timeout"}.get(r.reason, r.reason)
+        row = {"seed": seed, "outcome": outcome, "arrival_s": r.sim_time_s if r.success else None,
+               "path_m": round(driven, 2), "loops": loop_count(r.states), "spl": spl(r.success, driven, shortest),
+               "median_ms": round(1000 * float(np.median(r.compute_s)), 1), "monitor_stops": r.emergency_stops,
+               "recoveries": dict(nav.recoveries), "stuck_cycles": r.statuses.count("stuck"),
+               "min_clearance_m": round(float(world.clearance(r.states, settings.vehicle).min()), 3)}
+        rows.append(row)
+        print(json.dumps(row), flush=True)
+    arrived = [r for r in rows if r["outcome"] == "arrived"]
+    in_time = [r for r in arrived if r["arrival_s"] <= TARGET_S]
+    report = {"settings": {"ros_free": True, "set": args.set, "cycle_delay_ms": args.cycle_delay_ms,
+                           "command_delay_ms": args.command_delay_ms, "time_limit_s": args.time_limit},
+              "runs": len(rows), "arrived": len(arrived), "arrived_within_40s": len(in_time),
+              "arrival_s_median": statistics.median(r["arrival_s"] for r in arrived) if arrived else None,
+              "arrival_s_max": max(r["arrival_s"] for r in arrived) if arrived else None,
+              "failures": {r["seed"]: r["outcome"] for r in rows if r["outcome"] != "arrived"},
+              "runs_with_loops": sum(r["loops"] > 0 for r in rows),
+              "monitor_stops_total": sum(r["monitor_stops"] for r in rows),
+              "recoveries_total": {k: sum(r["recoveries"][k] for r in rows) for k in ("no_solution", "hold")},
+              "min_clearance_m": min(r["min_clearance_m"] for r in rows), "rows": rows}
+    (args.out / "report.json").write_text(json.dumps(report, indent=1))
+    print(f"\narrived {cell(len(arrived), len(rows))}; within {TARGET_S:g} s {cell(len(in_time), len(rows))}; "
+          f"arrival median {report['arrival_s_median']} s, max {report['arrival_s_max']} s; "
+          f"failures {report['failures'] or 'none'}; monitor stops {report['monitor_stops_total']}; "
+          f"recoveries {report['recoveries_total']}")
     return 0
 
 

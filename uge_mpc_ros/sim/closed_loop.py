@@ -43,6 +43,11 @@ class SimConfig:
     local_map: LocalMapConfig = LocalMapConfig()
     plant: PlantConfig = PlantConfig()  # the truck's actuators; PlantConfig.ideal(): the paper's
     safety_time: float = 0.0  # the navigator's collision monitor (off: the paper's method alone)
+    # The DDS demo's timing (0 = the ideal loop of the paper's tables): the navigator cycles
+    # cycle_delay s after the odometry and scan of the tick, and its command reaches the plant
+    # command_delay s after the cycle; until then the plant follows the previous command.
+    cycle_delay: float = 0.0
+    command_delay: float = 0.0
     keep_plans: bool = False  # keep every Plan (memory heavy; for pictures of single runs)
 
     def __post_init__(self) -> None:
@@ -54,6 +59,10 @@ class SimConfig:
                              f"model_dt={self.model_dt}")
         if not (self.time_limit > 0 and math.isfinite(self.time_limit)):
             raise ValueError(f"time_limit={self.time_limit!r} must be a positive number of seconds")
+        delays = (self.cycle_delay, self.command_delay)
+        if not (all(math.isfinite(d) and d >= 0.0 for d in delays) and sum(delays) < self.control_period):
+            raise ValueError(f"cycle_delay={self.cycle_delay!r} s + command_delay={self.command_delay!r} s must be "
+                             f">= 0 and shorter than the control period {self.control_period} s")
 
     @property
     def substeps(self) -> int:
@@ -137,6 +146,9 @@ def simulate(
     statuses: list[str] = []
     plans: list[Plan] = []
     emergency = 0
+    applied = np.zeros(2)  # the command the plant follows until the new one arrives
+    latency = config.cycle_delay + config.command_delay
+    cycle_offset_ns = int(round(config.cycle_delay * 1e9))
     max_steps = int(math.floor(config.time_limit / config.model_dt + 1e-9))
     step_ns = int(round(config.model_dt * 1e9))
     step = 0
@@ -153,7 +165,7 @@ def simulate(
         ranges = simulate_scan(world, state, lidar, rng)
         navigator.on_scan(now_ns, Scan(ranges, lidar.angle_min, lidar.angle_increment, lidar.range_min,
                                        lidar.range_max, mount=lidar.mount))  # the mount it was simulated from
-        cycle = navigator.cycle(now_ns)
+        cycle = navigator.cycle(now_ns + cycle_offset_ns)
         compute.append(cycle.compute_s)
         statuses.append(cycle.status)
         emergency += cycle.emergency
@@ -165,11 +177,18 @@ def simulate(
             break
         commands.append(command)
         ended = False
-        for _ in range(config.substeps):
+        for k in range(config.substeps):
             if step >= max_steps:
                 break
             previous = plant.state.copy()
-            nxt = plant.step(command)
+            late = latency - k * config.model_dt  # of this step, the part the old command still holds
+            if late >= config.model_dt:
+                nxt = plant.step(applied)
+            elif late > 0.0:
+                plant.step(applied, late)
+                nxt = plant.step(command, config.model_dt - late)
+            else:
+                nxt = plant.step(command)
             step += 1
             states.append(nxt.copy())
             if bool(world.footprint_collides(nxt, vehicle)):
@@ -178,6 +197,7 @@ def simulate(
             if segment_point_distance(previous[:2], nxt[:2], goal) <= radius:
                 reason, ended = "goal", True
                 break
+        applied = command
         if ended:
             break
     final = states[-1]
