@@ -257,3 +257,26 @@ def test_the_simulated_plant_can_reverse_and_forward_commands_are_unchanged():
     wide = plant_vehicle(VEHICLE)
     assert wide.speed_low == -VEHICLE.v_max and replace(wide, allow_reverse=False, v_min=0.0) == VEHICLE
     assert plant_vehicle(VehicleConfig(allow_reverse=True, v_min=-1.0)).v_min == -1.0
+
+
+# -- the simulator's demo timing (tools/demo_runs.py --ros-free) ----------------------------------
+def test_the_simulator_holds_the_previous_command_for_the_demo_latency():
+    """Cycle 50 ms after the scan, command 30 ms after the cycle: in the first period the plant
+    follows the previous command (standstill) for 80 ms, so it has not moved after the first
+    model step (0.05 s) and trails the loop without latency after the period."""
+    world = World.from_dict({"name": "open", "bounds": [0.0, 0.0, 20.0, 20.0], "start": [2.0, 10.0, 0.0],
+                             "goals": [[18.0, 10.0]], "goal_radius": 0.25,
+                             "obstacles": {"circles": [], "polygons": []}})
+    runs = {}
+    for delays in ((0.0, 0.0), (0.05, 0.03)):
+        scripted = Scripted(MppiConfig(horizon=10, sample_budget=1), VEHICLE)
+        scripted.command = (1.0, 0.0)
+        config = SimConfig(time_limit=1.0, cycle_delay=delays[0], command_delay=delays[1])
+        runs[delays] = simulate(world, scripted, config=config, seed=0)
+    ideal, late = runs[(0.0, 0.0)].states, runs[(0.05, 0.03)].states
+    assert ideal[1, 0] > 2.0 and late[1, 0] == 2.0
+    assert 2.0 < late[2, 0] < ideal[2, 0]
+    assert late[-1, 0] < ideal[-1, 0]
+    for bad in ((-0.01, 0.0), (0.06, 0.05), (math.nan, 0.0)):
+        with pytest.raises(ValueError, match="shorter than the control period"):
+            SimConfig(cycle_delay=bad[0], command_delay=bad[1])
