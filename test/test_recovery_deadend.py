@@ -280,3 +280,17 @@ def test_the_simulator_holds_the_previous_command_for_the_demo_latency():
     for bad in ((-0.01, 0.0), (0.06, 0.05), (math.nan, 0.0)):
         with pytest.raises(ValueError, match="shorter than the control period"):
             SimConfig(cycle_delay=bad[0], command_delay=bad[1])
+
+
+def test_the_fake_lidar_nodes_plant_follows_a_recovery_reverse():
+    """The DDS demo's simulator (fake_lidar_node) builds its plant and command clip from setup():
+    a reverse command of the controller's recovery must move the plant backwards there too."""
+    from uge_mpc_ros.plant import ActuatorPlant
+    from uge_mpc_ros.sim.fake_lidar_config import setup
+
+    sim = setup({})
+    assert sim.model.clip(np.array([-0.5, 0.0]))[0] == -0.5
+    plant = ActuatorPlant(sim.vehicle, 0.05, sim.plant, np.zeros(3))
+    for _ in range(20):
+        plant.step(np.array([-0.5, 0.0]))
+    assert plant.state[0] < -0.3

@@ -137,7 +137,9 @@ def setup(values: Mapping[str, object]) -> FakeLidarSetup:
     Raises ValueError (a WorldError is one) or OSError with the reason."""
     params = with_settings(FakeLidarParams(), values)
     world = World.load(resolve_world_path(params.world))
-    vehicle = params.vehicle.config()
+    from .closed_loop import plant_vehicle  # the simulated ESC reverses when told to (a recovery)
+
+    vehicle = plant_vehicle(params.vehicle.config())
     lidar = params.lidar.config()
     model = BicycleModel(vehicle, params.model_dt)
     plant = params.plant.config()
