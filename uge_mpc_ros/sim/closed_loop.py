@@ -10,7 +10,10 @@ stage with its rate limits and collision monitor), and the published command is 
 The referee is the world: after every plant step the exact footprint is tested for collision
 and the rear axle's swept segment for entering the goal region. A run ends at the goal, at a
 collision, or at the time limit. The plant does not wait for the controller: compute time is
-measured and reported, not simulated.
+measured and reported, not simulated. ``SimConfig.cycle_delay`` / ``command_delay`` (default 0)
+give the loop the DDS demo's timing: the cycle runs after the scan, the command reaches the
+plant later still, and the plant follows the previous command until then. The plant's ESC
+reverses (``plant_vehicle``) whatever the controller's ``allow_reverse``: only a recovery asks it to.
 """
 
 from __future__ import annotations
