@@ -294,3 +294,22 @@ def test_the_fake_lidar_nodes_plant_follows_a_recovery_reverse():
     for _ in range(20):
         plant.step(np.array([-0.5, 0.0]))
     assert plant.state[0] < -0.3
+
+
+def test_a_new_goal_restarts_the_hold_clock():
+    """0.8 s held, then a new goal: the recovery waits a full recovery_after from the new goal."""
+    settings = NavigatorSettings(method="mppi", controller=make_config("mppi", sample_budget=8, horizon=10),
+                                 vehicle=VEHICLE, navigator=NavigatorConfig(safety_time=0.3, recovery_reverse=True))
+    nav = Navigator(settings)
+    scripted = Scripted(MppiConfig(horizon=10, sample_budget=1), VEHICLE)
+    nav.controller = scripted
+    nav.set_goal(np.array([5.0, 0.0]))
+    statuses = []
+    for t in range(100, 2500, 100):
+        if t == 900:
+            nav.set_goal(np.array([5.0, 2.0]))
+        nav.on_odom(t * MS, np.zeros(3))
+        nav.on_scan(t * MS, wall_scan(None))
+        statuses.append((t, nav.cycle((t + 10) * MS).status))
+    first = next(t for t, status in statuses if status == RECOVERING)
+    assert first >= 1900, statuses

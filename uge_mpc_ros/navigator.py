@@ -320,6 +320,7 @@ class Navigator:
         self.map.clear()
         self.controller.reset()
         self.recovery.reset()
+        self._still_since_ns = None  # the hold clock starts over too
         self.progress.reset()
 
     def warm_up(self) -> float:
@@ -352,6 +353,7 @@ class Navigator:
         if change == SAME:
             return
         self.recovery.reset()
+        self._still_since_ns = None  # the hold clock starts over too
         self.progress.reset(new_goal=True)
         if change == NEW:
             self.controller.reset()
@@ -372,6 +374,7 @@ class Navigator:
         self.map.clear()
         self.controller.reset()
         self.recovery.reset()
+        self._still_since_ns = None  # the hold clock starts over too
         self.progress.reset()
 
     # -- the cycle --------------------------------------------------------------------------------
