@@ -313,3 +313,14 @@ def test_a_new_goal_restarts_the_hold_clock():
         statuses.append((t, nav.cycle((t + 10) * MS).status))
     first = next(t for t, status in statuses if status == RECOVERING)
     assert first >= 1900, statuses
+
+
+def test_creeping_below_the_hold_speed_is_a_hold():
+    """Measured in mpc_1: backed up from the arm, the truck crept back toward it at 0.04 m/s for
+    15 s, never quite standing still. A plan asking 0.1 m/s is a hold; one asking 0.3 m/s is not."""
+    nav, cycles = held_navigator((0.1, 0.0), None, recovery_reverse=True)
+    start = next(c for c in cycles if c.status == RECOVERING)
+    assert "the plan does not move the truck" in " ".join(start.faults)
+    assert any(c.command[0] == pytest.approx(0.1) for c in cycles)  # it was creeping, not stopped
+    nav, cycles = held_navigator((0.3, 0.0), None, recovery_reverse=True)
+    assert {c.status for c in cycles} == {DRIVING}

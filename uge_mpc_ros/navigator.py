@@ -46,7 +46,10 @@ RECOVERING = "recovering"  # backing up after a persistent no_solution or a hold
 STUCK = "stuck"  # no solution and no recovery left: held at zero (diagnostics: ERROR)
 _PURSUING = (DRIVING, NO_SOLUTION, RECOVERING, STUCK)  # the progress checker runs through these
 _NO_SOLUTION_HORIZON_S = 0.5  # a plan colliding this soon: stop rather than drive into it
-_STANDSTILL_PLAN = 0.05  # m/s: a plan asking less than this does not move the truck (a hold)
+# A hold: driving to the goal with every published speed below this for recovery_after (the
+# truck moved less than ~0.2 m in 1 s: stopped by the monitor, or creeping at a wall it cannot
+# turn away from; measured: a truck backed up from mpc_1's arm crept back at 0.04 m/s for 15 s).
+_HOLD_SPEED = 0.2  # m/s
 
 
 @dataclass(frozen=True)
@@ -105,11 +108,11 @@ class NavigatorConfig:
     recovery_reverse: bool = field(default=False, metadata=param(
         "a recovery may back up (at recovery_speed, the way back checked on the local map) although "
         "vehicle.allow_reverse is false"))
-    # A truck stopped by the collision monitor facing an obstacle, or whose plan stands still,
-    # drives "fine" forever: recover from that too (only acts when the truck can reverse).
+    # A truck stopped by the collision monitor facing an obstacle, or whose plan stands (or
+    # creeps) still, "drives" forever: recover from that too (only acts when the truck can reverse).
     recovery_on_hold: bool = field(default=True, metadata=param(
-        "also recover when the truck has stood still recovery_after s while driving to the goal and its plan "
-        "cannot move it (collision monitor refuses it, or it stands still); needs a way to reverse"))
+        "also recover when, driving to the goal, the truck has crept below 0.2 m/s for recovery_after s and its "
+        "plan cannot move it faster (the collision monitor refuses it, or it asks less); needs a way to reverse"))
     # Progress checker (progress.py): distance to the goal not reduced by required_distance in
     # time_allowance -> no_progress in diagnostics, sampling noise x explore_gain meanwhile.
     progress: ProgressConfig = field(default=ProgressConfig(), metadata=group("progress."))
@@ -468,8 +471,8 @@ class Navigator:
                      no_progress=no_progress)
 
     def _track_standstill(self, now_ns: int, status: str, published: np.ndarray, monitor: bool) -> None:
-        """The hold clock: cycles driving to the goal (or stuck) at a published standstill."""
-        moving = published[0] != 0.0
+        """The hold clock: cycles driving to the goal (or stuck) at a published speed below _HOLD_SPEED."""
+        moving = abs(float(published[0])) >= _HOLD_SPEED
         if monitor:
             self._monitor_held = True
         elif moving:
@@ -481,18 +484,18 @@ class Navigator:
             self._still_since_ns = None
 
     def _hold(self, now_ns: int, command: np.ndarray, pose: np.ndarray, costmap: Costmap):
-        """A feasible plan that cannot move the truck standing still: recovery's turn (None:
-        the plan drives). The cause (collision monitor or a standstill plan) goes to diagnostics."""
+        """A feasible plan that cannot move the truck held (standing or creeping): recovery's turn
+        (None: the plan drives). The cause (collision monitor or a standstill plan) goes to diagnostics."""
         nav = self.settings.navigator
         held_s, why = 0.0, ""
         if not self.recovery.escaping_hold:
-            if self._still_since_ns is None or self.stage.previous[0] != 0.0:
+            if self._still_since_ns is None or abs(float(self.stage.previous[0])) >= _HOLD_SPEED:
                 return None
             if self.stage.refuses(pose, command, costmap):
                 why = "held by the collision monitor"
-            elif abs(float(command[0])) < _STANDSTILL_PLAN:
+            elif abs(float(command[0])) < _HOLD_SPEED:
                 why = ("held by the collision monitor, the plan a standstill" if self._monitor_held
-                       else "standing still: the plan does not move")
+                       else "standing still: the plan does not move the truck")
             else:
                 return None
             held_s = (now_ns - self._still_since_ns) * 1e-9
