@@ -324,3 +324,22 @@ def test_creeping_below_the_hold_speed_is_a_hold():
     assert any(c.command[0] == pytest.approx(0.1) for c in cycles)  # it was creeping, not stopped
     nav, cycles = held_navigator((0.3, 0.0), None, recovery_reverse=True)
     assert {c.status for c in cycles} == {DRIVING}
+
+
+def test_recovery_reverse_is_settable_live():
+    """Held with recovery_reverse off (no escape), then switched on through reconfigure (as a
+    ROS parameter change is): the next cycle backs up, and the stage publishes the reverse."""
+    settings = NavigatorSettings(method="mppi", controller=make_config("mppi", sample_budget=8, horizon=10),
+                                 vehicle=VEHICLE, navigator=NavigatorConfig(safety_time=0.3))
+    nav = Navigator(settings)
+    nav.controller = Scripted(MppiConfig(horizon=10, sample_budget=1), VEHICLE)
+    nav.set_goal(np.array([5.0, 0.0]))
+    cycles = []
+    for t in range(100, 3000, 100):
+        if t == 1500:
+            nav.reconfigure(replace(settings, navigator=replace(settings.navigator, recovery_reverse=True)))
+        nav.on_odom(t * MS, np.zeros(3))
+        nav.on_scan(t * MS, wall_scan(None))
+        cycles.append(nav.cycle((t + 10) * MS))
+    assert {c.status for c in cycles[:14]} == {DRIVING}
+    assert cycles[14].status == RECOVERING and cycles[15].command[0] < 0.0
