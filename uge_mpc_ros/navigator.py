@@ -252,7 +252,7 @@ class Navigator:
         self.no_solution = 0
         self.safety_stops = 0
         self.recoveries = {"no_solution": 0, "hold": 0}  # escapes started, by trigger
-        self._still_since_ns: int | None = None  # driving to the goal at a published standstill since
+        self._still_since_ns: int | None = None  # driving to the goal below _HOLD_SPEED since (the hold clock)
         self._monitor_held = False  # the collision monitor braked and the truck has not moved on since
         self.estop = False  # latched by the node's e-stop inputs: every cycle commands zero
 
