@@ -5,9 +5,9 @@ back is free on the local map (the footprint along the whole way, not a point). 
 
 - ``no_solution``: after ``after_s`` of consecutive ``no_solution`` cycles; a feasible plan ends
   that escape at once;
-- a hold (``on_hold``): the truck has stood still for ``after_s`` while driving to the goal and
-  the plan cannot move it (the collision monitor refuses its command, or the plan is a
-  standstill). The planner thinks such plans feasible, so a feasible plan does not end this
+- a hold (``on_hold``): the truck has stood (or crept, below 0.2 m/s) for ``after_s`` while
+  driving to the goal and the plan cannot move it (the collision monitor refuses its command, or
+  the plan asks less). The planner thinks such plans feasible, so a feasible plan does not end this
   escape: it runs its ``reverse_s`` unless the way back becomes blocked.
 
 Reversing needs ``vehicle.allow_reverse`` (then ``v_min`` bounds the speed) or, for a planner
@@ -120,8 +120,8 @@ class Recovery:
 
     def held(self, now_ns: int, held_s: float, why: str, config: RecoveryConfig, vehicle: VehicleConfig,
              dt: float, pose: np.ndarray, costmap: Costmap) -> Action | None:
-        """The truck has stood still ``held_s`` s while driving to the goal and its plan cannot
-        move it (``why``). An escape from a hold under way goes on; else one starts after
+        """The truck has been held (standing, or creeping below the navigator's hold speed)
+        ``held_s`` s while driving to the goal and its plan cannot move it (``why``). An escape from a hold under way goes on; else one starts after
         ``after_s``. None: nothing to do (not yet, off, or no way to reverse): the plan drives."""
         if self.escaping_hold:
             action = self._continue(now_ns, config, vehicle, dt, pose, costmap)
