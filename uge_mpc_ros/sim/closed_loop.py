@@ -10,7 +10,10 @@ stage with its rate limits and collision monitor), and the published command is 
 The referee is the world: after every plant step the exact footprint is tested for collision
 and the rear axle's swept segment for entering the goal region. A run ends at the goal, at a
 collision, or at the time limit. The plant does not wait for the controller: compute time is
-measured and reported, not simulated.
+measured and reported, not simulated. ``SimConfig.cycle_delay`` / ``command_delay`` (default 0)
+give the loop the DDS demo's timing: the cycle runs after the scan, the command reaches the
+plant later still, and the plant follows the previous command until then. The plant's ESC
+reverses (``plant_vehicle``) whatever the controller's ``allow_reverse``: only a recovery asks it to.
 """
 
 from __future__ import annotations
@@ -43,6 +46,11 @@ class SimConfig:
     local_map: LocalMapConfig = LocalMapConfig()
     plant: PlantConfig = PlantConfig()  # the truck's actuators; PlantConfig.ideal(): the paper's
     safety_time: float = 0.0  # the navigator's collision monitor (off: the paper's method alone)
+    # The DDS demo's timing (0 = the ideal loop of the paper's tables): the navigator cycles
+    # cycle_delay s after the odometry and scan of the tick, and its command reaches the plant
+    # command_delay s after the cycle; until then the plant follows the previous command.
+    cycle_delay: float = 0.0
+    command_delay: float = 0.0
     keep_plans: bool = False  # keep every Plan (memory heavy; for pictures of single runs)
 
     def __post_init__(self) -> None:
@@ -54,6 +62,10 @@ class SimConfig:
                              f"model_dt={self.model_dt}")
         if not (self.time_limit > 0 and math.isfinite(self.time_limit)):
             raise ValueError(f"time_limit={self.time_limit!r} must be a positive number of seconds")
+        delays = (self.cycle_delay, self.command_delay)
+        if not (all(math.isfinite(d) and d >= 0.0 for d in delays) and sum(delays) < self.control_period):
+            raise ValueError(f"cycle_delay={self.cycle_delay!r} s + command_delay={self.command_delay!r} s must be "
+                             f">= 0 and shorter than the control period {self.control_period} s")
 
     @property
     def substeps(self) -> int:
@@ -74,6 +86,15 @@ class SimResult:
     statuses: list[str] = field(default_factory=list)  # the navigator's status per control step
     emergency_stops: int = 0  # cycles braking at emergency_decel
     plans: list[Plan] = field(default_factory=list)
+
+
+def plant_vehicle(vehicle: VehicleConfig) -> VehicleConfig:
+    """The simulated truck's range: its ESC reverses (to -v_max) whatever the controller's
+    ``allow_reverse`` says; what is commanded is the navigator's business (a forward-only
+    planner never commands reverse; a recovery with ``recovery_reverse`` may)."""
+    if vehicle.allow_reverse:
+        return vehicle
+    return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -vehicle.v_max))
 
 
 def navigator_settings(method: str, controller_settings: dict, vehicle: VehicleConfig = VehicleConfig(),
@@ -119,7 +140,7 @@ def simulate(
     lidar = config.lidar
     goal = np.asarray(world.goals[goal_index], float)
     radius = world.goal_radius
-    plant = ActuatorPlant(vehicle, config.model_dt, config.plant,
+    plant = ActuatorPlant(plant_vehicle(vehicle), config.model_dt, config.plant,
                           np.asarray(world.start if start is None else start, float))
     navigator.set_goal(goal)
     states = [plant.state.copy()]
@@ -128,6 +149,9 @@ def simulate(
     statuses: list[str] = []
     plans: list[Plan] = []
     emergency = 0
+    applied = np.zeros(2)  # the command the plant follows until the new one arrives
+    latency = config.cycle_delay + config.command_delay
+    cycle_offset_ns = int(round(config.cycle_delay * 1e9))
     max_steps = int(math.floor(config.time_limit / config.model_dt + 1e-9))
     step_ns = int(round(config.model_dt * 1e9))
     step = 0
@@ -144,7 +168,7 @@ def simulate(
         ranges = simulate_scan(world, state, lidar, rng)
         navigator.on_scan(now_ns, Scan(ranges, lidar.angle_min, lidar.angle_increment, lidar.range_min,
                                        lidar.range_max, mount=lidar.mount))  # the mount it was simulated from
-        cycle = navigator.cycle(now_ns)
+        cycle = navigator.cycle(now_ns + cycle_offset_ns)
         compute.append(cycle.compute_s)
         statuses.append(cycle.status)
         emergency += cycle.emergency
@@ -156,11 +180,18 @@ def simulate(
             break
         commands.append(command)
         ended = False
-        for _ in range(config.substeps):
+        for k in range(config.substeps):
             if step >= max_steps:
                 break
             previous = plant.state.copy()
-            nxt = plant.step(command)
+            late = latency - k * config.model_dt  # of this step, the part the old command still holds
+            if late >= config.model_dt:
+                nxt = plant.step(applied)
+            elif late > 0.0:
+                plant.step(applied, late)
+                nxt = plant.step(command, config.model_dt - late)
+            else:
+                nxt = plant.step(command)
             step += 1
             states.append(nxt.copy())
             if bool(world.footprint_collides(nxt, vehicle)):
@@ -169,6 +200,7 @@ def simulate(
             if segment_point_distance(previous[:2], nxt[:2], goal) <= radius:
                 reason, ended = "goal", True
                 break
+        applied = command
         if ended:
             break
     final = states[-1]
