@@ -195,6 +195,9 @@ def test_overrunning_cycles_are_counted_and_not_queued(launch, client):
     ("controller", "uge_mpc_node:\n  ros__parameters:\n    horizon: [1, 2\n", "Couldn't parse params file"),
     ("controller", "uge_mpc_node:\n  ros__parameters:\n    horizon: 80.5\n", "horizon"),
     ("controller", "/**:\n  ros__parameters:\n    sample_budget: -5\n", "sample_budget"),
+    # rcl drops names nobody declares and files keyed for another node: the monitor stayed off
+    ("controller", "/**:\n  ros__parameters:\n    safty_time: 0.3\n", "did you mean 'safety_time'"),
+    ("controller", "uge_mpc:\n  ros__parameters:\n    safety_time: 0.3\n", "no section applies to /uge_mpc_node"),
     ("fake_lidar", "name: bad\nbounds: [0.0, 0.0, 10.0\n", "not valid YAML"),
     ("fake_lidar", "name: bad\nbounds: [0.0, 0.0, 10.0, 10.0]\nstart: [1.0, 1.0, 0.0]\n", "goals"),
 ])

@@ -55,7 +55,7 @@ from . import conversions as cv
 from .footprint import footprint_msg
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import SPEC_BY_NAME, SPECS, descriptor, goal_from_values, ros_value, settings_from_values
-from .runtime import StartupError, run_node
+from .runtime import StartupError, refuse_unknown_parameters, run_node
 from .safety_thread import SafetyThread
 from .tf_listener import TfListener
 
@@ -96,6 +96,7 @@ class ControllerNode(LifecycleNode):
         super().__init__(NAME)
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))
+        refuse_unknown_parameters(self)  # a misspelt name in the params file must not pass unseen
         self.values = {spec.name: self.get_parameter(spec.name).value for spec in SPECS}
         self.navigator: Navigator | None = None
         self.estop = EStop()

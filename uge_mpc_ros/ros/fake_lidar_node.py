@@ -38,7 +38,7 @@ from ..plant import ActuatorPlant
 from ..sim.fake_lidar_config import FakeLidarParams, setup
 from ..world import WorldError
 from . import conversions as cv
-from .runtime import StartupError, run_node
+from .runtime import StartupError, refuse_unknown_parameters, run_node
 from .tf_listener import TF_QOS, TF_STATIC_PUB_QOS, transform_msg
 
 NAME = "fake_lidar_node"
@@ -51,6 +51,7 @@ class FakeLidarNode(Node):
         super().__init__(NAME)
         for name, s in _PARAMS.items():
             self.declare_parameter(name, s.default, ParameterDescriptor(description=s.meta.text(), read_only=True))
+        refuse_unknown_parameters(self)
         p = {name: self.get_parameter(name).value for name in _PARAMS}
         try:
             sim = setup(p)  # checked against the metadata, then by the core configs

@@ -11,10 +11,13 @@ the context is still valid, and the process exits 0. A managed node that went th
 
 from __future__ import annotations
 
+import difflib
+import re
 import signal
 import sys
 import threading
-from typing import Callable
+from pathlib import Path
+from typing import Any, Callable, Iterable
 
 import rclpy
 from rclpy.exceptions import ParameterException
@@ -27,6 +30,10 @@ SPIN_TIMEOUT = 0.1  # s; the wait returns at least this often so a signal is han
 
 class StartupError(RuntimeError):
     """A node cannot start (bad parameters, missing world file): exit 2 with the message."""
+
+
+class UnknownParameterError(StartupError):
+    """A parameter given to the node that it does not declare (the message names the files)."""
 
 
 _STOP = threading.Event()
@@ -46,6 +53,92 @@ def _params_files(args: list[str]) -> str:
     return f" (params file {', '.join(files)})" if files else ""
 
 
+# -- parameter sources: a misspelt name or a file keyed for another node is an error -----------------
+def refuse_unknown_parameters(node: Node) -> None:
+    """StartupError naming every parameter given to ``node`` (params file or ``-p``) that it does
+    not declare: rcl drops those silently, so a misspelt ``safty_time`` would leave the collision
+    monitor off without a word. Call after the declarations."""
+    overrides = getattr(node, "_parameter_overrides", {})  # rclpy keeps no public accessor
+    declared = [name for name in node._parameters]
+    unknown = sorted(name for name in overrides if not node.has_parameter(name))
+    if not unknown:
+        return
+    hints = []
+    for name in unknown:
+        close = difflib.get_close_matches(name, declared, n=1, cutoff=0.6)
+        hints.append(f"{name!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+    raise UnknownParameterError(f"unknown parameter(s) {', '.join(hints)}: {node.get_name()} does not declare "
+                       f"them (`uge-mpc params` lists those it does)")
+
+
+def _ros_args(args: list[str]) -> list[str]:
+    """The arguments after ``--ros-args`` up to ``--`` (rcl's own)."""
+    out, inside = [], False
+    for a in args:
+        if a == "--ros-args":
+            inside = True
+        elif a == "--":
+            inside = False
+        elif inside:
+            out.append(a)
+    return out
+
+
+def node_fqn(name: str, args: list[str]) -> str:
+    """The node's fully qualified name after the ``-r __ns:=`` / ``-r __node:=`` remaps in ``args``."""
+    ns, ros = "/", _ros_args(args)
+    for flag, value in zip(ros, ros[1:]):
+        if flag in ("-r", "--remap"):
+            key, _, val = value.partition(":=")
+            if key == "__ns":
+                ns = "/" + val.strip("/")
+            elif key in ("__node", "__name"):
+                name = val
+    return ns.rstrip("/") + "/" + name
+
+
+def params_files(args: list[str]) -> list[str]:
+    ros = _ros_args(args)
+    return [v for flag, v in zip(ros, ros[1:]) if flag == "--params-file"]
+
+
+def _sections(tree: Any, prefix: str = "") -> Iterable[str]:
+    """The node-name keys of a params file (nested namespaces joined by '/')."""
+    if not isinstance(tree, dict):
+        return
+    for key, value in tree.items():
+        if key == "ros__parameters":
+            yield prefix or "/"
+        elif isinstance(value, dict):
+            yield from _sections(value, f"{prefix}/{str(key).strip('/')}")
+
+
+def _matches(pattern: str, fqn: str) -> bool:
+    """rcl's node-name matching: ``*`` one token, ``**`` any number of tokens."""
+    parts = [p for p in pattern.strip("/").split("/") if p]
+    regex = ""
+    for p in parts:
+        regex += "(/[^/]+)*" if p == "**" else "/" + re.escape(p).replace(r"\*", "[^/]+")
+    return re.fullmatch(regex or "/", fqn) is not None
+
+
+def refuse_foreign_params_files(name: str, args: list[str]) -> None:
+    """StartupError for a params file with no section for this node (keyed by a misspelt or an
+    old node name): rcl would ignore the whole file, and the node run on its defaults."""
+    import yaml
+
+    fqn = node_fqn(name, args)
+    for path in params_files(args):
+        try:
+            tree = yaml.safe_load(Path(path).read_text())
+        except (OSError, yaml.YAMLError):
+            continue  # rcl reports those itself
+        keys = list(_sections(tree))
+        if keys and not any(_matches(k, fqn) for k in keys):
+            raise StartupError(f"params file {path}: no section applies to {fqn} (sections: {', '.join(keys)}); "
+                               f"key it '/**:' or by this node's name")
+
+
 def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = None,
              executor_factory: Callable[[], Executor] = SingleThreadedExecutor) -> int:
     args = sys.argv if args is None else args
@@ -61,6 +154,7 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
     executor: Executor | None = None
     code = 0
     try:
+        refuse_foreign_params_files(name, args)
         node = factory()
         executor = executor_factory()
         executor.add_node(node)
@@ -69,7 +163,8 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
     except ExternalShutdownException:
         pass
     except StartupError as exc:
-        print(f"[{name}] cannot start: {exc}", file=sys.stderr)
+        where = _params_files(args) if isinstance(exc, UnknownParameterError) else ""
+        print(f"[{name}] cannot start: {exc}{where}", file=sys.stderr)
         code = 2
     except ParameterException as exc:  # a value of the wrong type or out of range at declaration
         print(f"[{name}] cannot start: invalid parameter{_params_files(args)}: {_first_line(exc)}", file=sys.stderr)
