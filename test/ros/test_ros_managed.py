@@ -278,7 +278,7 @@ def test_the_watchdog_runs_beside_a_stalled_cycle(launch, client):
     records count watchdog stops."""
     from test_ros_nodes import set_param
 
-    ctrl = launch("controller", params_file=PARAMS_FILE, watchdog_timeout=0.1, **GOAL)
+    ctrl = launch("controller", params_file=PARAMS_FILE, watchdog_timeout=0.15, **GOAL)  # >= 1.5 periods
     rig = Rig(client)
     rig.wait_connected()
     rig.wait_driving()

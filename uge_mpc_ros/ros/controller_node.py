@@ -54,7 +54,8 @@ from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .footprint import footprint_msg
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
-from .params import SPEC_BY_NAME, SPECS, descriptor, goal_from_values, ros_value, settings_from_values
+from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
+                     ros_value, safety_notes, settings_from_values)
 from .runtime import StartupError, refuse_unknown_parameters, run_node
 from .safety_thread import SafetyThread
 from .tf_listener import TfListener
@@ -174,6 +175,7 @@ class ControllerNode(LifecycleNode):
         try:
             settings = settings_from_values(self.values)
             goal = goal_from_values(self.values)
+            check_node_values(self.values)
         except ValueError as exc:
             self._configure_error = f"invalid parameters: {exc}"
             self.get_logger().error(f"configure refused: {self._configure_error}")
@@ -271,9 +273,10 @@ class ControllerNode(LifecycleNode):
                  f"watchdog_timeout {self.values['watchdog_timeout']:g} s, goal_radius {s.cost.goal_radius:g} m, "
                  f"lidar_offset {nav.lidar_offset:g} m, use_sim_time {self._sim_time()}, "
                  f"e-stop {self.estop.describe()}")
-        if nav.safety_time <= 0.0:
-            log.warning("collision monitor is OFF (safety_time 0): commands are not checked against the map. "
-                        "The vehicle params file (config/uge_mpc.yaml, keyed /**) sets 0.3 s: was it loaded?")
+        for note in safety_notes(self.values):
+            if note.startswith("collision monitor is OFF"):
+                note += ". The vehicle params file (config/uge_mpc.yaml, keyed /**) sets 0.3 s: was it loaded?"
+            log.warning(note)
 
     # -- parameters -------------------------------------------------------------------------------
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
@@ -284,6 +287,7 @@ class ControllerNode(LifecycleNode):
         try:
             settings_from_values(values)
             goal_from_values(values)
+            check_node_values(values)
         except ValueError as exc:
             names = ", ".join(p.name for p in ours)
             return SetParametersResult(successful=False, reason=f"refused ({names}): {exc}")
@@ -294,7 +298,8 @@ class ControllerNode(LifecycleNode):
         if not ours:
             return
         old_goal = goal_from_values(self.values)
-        self.values = {**self.values, **{p.name: p.value for p in ours}}
+        old_values, self.values = self.values, {**self.values, **{p.name: p.value for p in ours}}
+        self._announce_changes(old_values)
         goal = goal_from_values(self.values)
         changed = (goal is None) != (old_goal is None) or (goal is not None and not np.array_equal(goal, old_goal))
         yaw, self._goal_yaw = self._goal_yaw, None
@@ -306,6 +311,27 @@ class ControllerNode(LifecycleNode):
         if changed and self.goals.set_goal(goal):
             self._publish_goal_status()
         self._config_dirty = True
+
+    def _announce_changes(self, old: dict) -> None:
+        """Every live change in the log; a safety setting's as a warning, and a check it turns off
+        or weakens as an error, so nothing on a running vehicle changes unseen."""
+        changed = {k: (old[k], v) for k, v in self.values.items()
+                   if old.get(k) != v and k not in ("goal_x", "goal_y", "goal_enabled")}  # goals: _on_goal logs
+        safety = {k: ov for k, ov in changed.items() if is_safety_parameter(k)}
+        if not changed:
+            return
+        text = ", ".join(f"{k} {o!r} -> {n!r}" for k, (o, n) in changed.items())
+        if safety:
+            self.get_logger().warning(f"safety parameter(s) changed while {self._state_label()}: {text}")
+        else:
+            self.get_logger().info(f"parameter(s) changed: {text}")
+        before = set(safety_notes(old))
+        for note in safety_notes(self.values):
+            if note not in before:
+                self.get_logger().error(note)
+        if any(k.startswith("vehicle.") for k in safety) and self.navigator is not None:
+            vehicle = settings_from_values(self.values).vehicle  # RViz shows the footprint checked
+            self.footprint_pub.publish(footprint_msg(vehicle, self.values["base_frame"]))
 
     # -- inputs -----------------------------------------------------------------------------------
     def _on_scan(self, msg: LaserScan) -> None:

@@ -289,6 +289,45 @@ def goal_from_values(values: Mapping[str, Any]) -> np.ndarray | None:
     return goal
 
 
+# A cycle may start up to half a period late on a loaded machine (its timer does not queue):
+# a watchdog shorter than this would zero the command between ordinary cycles.
+WATCHDOG_PERIODS = 1.5
+
+
+def check_node_values(values: Mapping[str, Any]) -> None:
+    """ValueError for node parameters that are invalid only together with the navigator's."""
+    v = {**default_values(), **values}
+    period = 1.0 / float(v["control_rate"])
+    if float(v["watchdog_timeout"]) < WATCHDOG_PERIODS * period - 1e-9:
+        raise ValueError(f"watchdog_timeout={v['watchdog_timeout']:g} s is shorter than {WATCHDOG_PERIODS:g} control "
+                         f"periods ({WATCHDOG_PERIODS * period:.3f} s at control_rate={v['control_rate']:g} Hz): the "
+                         f"watchdog would zero the command between ordinary cycles")
+
+
+def safety_notes(values: Mapping[str, Any]) -> list[str]:
+    """Settings that are valid but leave a safety check off or weaker than it looks."""
+    v = {**default_values(), **values}
+    notes = []
+    if float(v["safety_time"]) <= 0.0:
+        notes.append("collision monitor is OFF (safety_time 0): commands are not checked against the map")
+    elif float(v["watchdog_timeout"]) > float(v["safety_time"]) + 1e-9:
+        notes.append(f"watchdog_timeout {v['watchdog_timeout']:g} s is longer than safety_time {v['safety_time']:g} s: "
+                     f"a command held through a stalled cycle outlives its collision check")
+    if not v["vehicle.actuator_limits"]:
+        notes.append("vehicle.actuator_limits is false: plans and commands ignore the actuator's rate limits")
+    return notes
+
+
+# The parameters an operator must hear about when they change on a running vehicle.
+SAFETY_PREFIXES = ("vehicle.", "local_map.")
+SAFETY_NAMES = frozenset({"safety_time", "stale_timeout", "watchdog_timeout", "control_rate", "goal_approach",
+                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down"})
+
+
+def is_safety_parameter(name: str) -> bool:
+    return name in SAFETY_NAMES or name.startswith(SAFETY_PREFIXES)
+
+
 def parse_assignment(text: str) -> tuple[str, Value]:
     """``name:=value`` or ``name=value`` (as on the command line) -> checked (name, value)."""
     import yaml
