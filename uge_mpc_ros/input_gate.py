@@ -25,6 +25,15 @@ MAX_CLOCK_SKEW_NS = 200_000_000
 MAX_DEFERRED_ODOM = 64
 MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
 MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
+# Deskew: a sweep is fused in up to this many beam segments, each from the pose at its middle
+# beam's time; as many as keep each segment's motion within DESKEW_STEP_M / DESKEW_STEP_RAD.
+MAX_SWEEP_S = 1.0  # longer than any 2D LiDAR's revolution: a time_increment beyond is wrong
+MAX_SEGMENTS = 64
+DESKEW_STEP_M, DESKEW_STEP_RAD = 0.01, 0.004
+# The end of a sweep is often newer than the newest odometry (the scan is published when the
+# sweep ends): its poses follow the newest velocity for at most this long, then are held.
+MAX_EXTRAPOLATION_NS = 200_000_000
+VELOCITY_SPAN_NS = 20_000_000  # odometry noise over a shorter span would dominate the velocity
 
 # The cycle statuses the gate decides (navigator.py has the rest).
 WAITING, STALE_ODOM, STALE_SCAN = "waiting", "stale_odom", "stale_scan"
@@ -41,6 +50,16 @@ class Scan:
     range_max: float
     angle_max: float = math.nan  # when known, the beam count must agree with the angles
     mount: PlanarMount | None = None  # the LiDAR in the base frame (from TF); None: the configured one
+    # s between consecutive entries of ``ranges`` (LaserScan.time_increment: the stamp is the
+    # first beam's time); negative: the entries run backwards in time (a reversed listing).
+    # 0: an instantaneous scan (simulators), fused from the pose at its stamp.
+    time_increment: float = 0.0
+
+    def beam_times(self) -> np.ndarray:
+        """Seconds after the stamp at which each entry of ``ranges`` was measured."""
+        n, ti = np.asarray(self.ranges).size, self.time_increment
+        order = np.arange(n) if ti >= 0 else np.arange(n)[::-1]
+        return order * abs(ti)
 
 
 @dataclass(frozen=True)
@@ -68,7 +87,31 @@ class Freshness:
 
 
 Queued = tuple[int, Scan]
-Admitted = tuple[int, Scan, np.ndarray]  # (stamp, scan, the base pose at its stamp)
+# (stamp, scan, the base pose at its stamp (3,) or, for a sweep the vehicle moved during, the poses
+# (S, 3) of its S equal contiguous beam segments (np.array_split order): scan_fusion.py deskews)
+Admitted = tuple[int, Scan, np.ndarray]
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+def _arc_ahead(p0: np.ndarray, p1: np.ndarray, dt: float, ahead: float) -> np.ndarray:
+    """The pose ``ahead`` s after ``p1`` on the arc of constant speed and yaw rate that took
+    ``p0`` to ``p1`` in ``dt`` s (a straight line when the heading did not change)."""
+    turn = _wrap(float(p1[2] - p0[2]))
+    chord = np.array([p1[0] - p0[0], p1[1] - p0[1]])
+    mid = float(p0[2]) + 0.5 * turn  # an arc's chord runs along its mean heading
+    sign = 1.0 if float(np.dot(chord, [math.cos(mid), math.sin(mid)])) >= 0 else -1.0
+    half = 0.5 * turn
+    length = float(np.hypot(*chord)) * (half / math.sin(half) if abs(half) > 1e-9 else 1.0)  # arc from chord
+    v, w = sign * length / dt, turn / dt
+    th0, th1 = float(p1[2]), float(p1[2]) + w * ahead
+    if abs(w) < 1e-9:
+        dx, dy = v * ahead * math.cos(th0), v * ahead * math.sin(th0)
+    else:
+        dx, dy = v / w * (math.sin(th1) - math.sin(th0)), -v / w * (math.cos(th1) - math.cos(th0))
+    return np.array([float(p1[0]) + dx, float(p1[1]) + dy, _wrap(th1)])
 
 
 class InputGate:
@@ -181,6 +224,8 @@ class InputGate:
         for stamp, scan in queued:
             reason = self.scan_problem(stamp, scan, now_ns)
             pose = self.pose_at(stamp) if reason is None else None
+            if pose is not None and scan.time_increment != 0.0:
+                pose = self._sweep_poses(stamp, scan, pose)
             if reason is None and pose is None:
                 pending = self.odom.jump_pending_since is not None
                 reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp")
@@ -189,6 +234,39 @@ class InputGate:
                 self.faults.append(reason)
                 continue
             yield stamp, scan, pose
+
+    def _sweep_poses(self, stamp: int, scan: Scan, pose: np.ndarray) -> np.ndarray:
+        """The poses of the beam segments of a sweep (one pose if the vehicle did not move):
+        each segment's beams are fused from where the vehicle was when they were measured, not
+        from where it was at the first beam (4 m/s over a 0.1 s sweep: 0.4 m; a 4.6 rad/s turn:
+        0.46 rad, 2.3 m at 5 m)."""
+        times = scan.beam_times()
+        n = times.size
+        first, last = (self._beam_pose(stamp + int(t * 1e9)) for t in (times.min(), times.max()))
+        if first is None or last is None:
+            return pose
+        moved, turned = float(np.hypot(*(last[:2] - first[:2]))), abs(_wrap(float(last[2] - first[2])))
+        segments = min(n, MAX_SEGMENTS, max(math.ceil(moved / DESKEW_STEP_M), math.ceil(turned / DESKEW_STEP_RAD), 1))
+        if segments == 1:
+            return pose
+        poses = []
+        for idx in np.array_split(np.arange(n), segments):
+            p = self._beam_pose(stamp + int(float(times[idx[len(idx) // 2]]) * 1e9))
+            poses.append(pose if p is None else p)
+        return np.array(poses)
+
+    def _beam_pose(self, stamp_ns: int) -> np.ndarray | None:
+        """``pose_at``, but for up to MAX_EXTRAPOLATION_NS after the newest odometry the pose
+        moves on at the newest velocity (over the last VELOCITY_SPAN_NS of samples; held after)."""
+        history = self.odom.history
+        if len(history) >= 2 and self.odom.jump_pending_since is None:
+            t, p = history.stamps, history.poses
+            ahead = stamp_ns - int(t[-1])
+            k = max(0, int(np.searchsorted(t, int(t[-1]) - VELOCITY_SPAN_NS, side="right")) - 1)
+            k = min(k, len(t) - 2)  # at least the sample before the newest
+            if 0 < ahead and int(t[-1]) > int(t[k]) and self.pose_at(stamp_ns) is not None:
+                return _arc_ahead(p[k], p[-1], (int(t[-1]) - int(t[k])) * 1e-9, min(ahead, MAX_EXTRAPOLATION_NS) * 1e-9)
+        return self.pose_at(stamp_ns)
 
     def scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:
         """Why a scan's header or stamp is unusable at ``now_ns`` (None: it is usable)."""
@@ -203,6 +281,10 @@ class InputGate:
             expected = round((scan.angle_max - scan.angle_min) / scan.angle_increment) + 1
             if abs(n - expected) > 1:  # drivers differ by one on whether angle_max is included
                 return f"scan refused: {n} ranges but the angles give {expected} beams"
+        sweep = abs(scan.time_increment) * (n - 1)
+        if not (math.isfinite(sweep) and sweep <= MAX_SWEEP_S):
+            return (f"scan refused: time_increment={scan.time_increment!r} s gives a {sweep:.3g} s sweep (more than "
+                    f"{MAX_SWEEP_S:g} s): set scan_deskew false if the driver's time_increment is wrong")
         if stamp > now_ns + MAX_CLOCK_SKEW_NS:
             return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
         if now_ns - stamp > self.config.stale_ns:

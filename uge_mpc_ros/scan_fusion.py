@@ -12,9 +12,11 @@ from __future__ import annotations
 
 from typing import Iterable
 
+import numpy as np
+
 from .frames import PlanarMount
 from .input_gate import Admitted
-from .local_map import RollingCostmap
+from .local_map import RollingCostmap, ScanStats
 
 
 class ScanFusion:
@@ -35,8 +37,7 @@ class ScanFusion:
         fused = 0
         for stamp, scan, pose in scans:
             try:
-                stats = local_map.update(pose, scan.ranges, scan.angle_min, scan.angle_increment,
-                                         scan.range_min, scan.range_max, scan.mount or mount)
+                stats = self._update(local_map, pose, scan, scan.mount or mount)
             except ValueError as exc:  # malformed header
                 self.refused += 1
                 self.faults.append(f"scan refused: {exc}")
@@ -49,3 +50,22 @@ class ScanFusion:
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
         return fused
+
+    @staticmethod
+    def _update(local_map: RollingCostmap, pose: np.ndarray, scan, mount: PlanarMount) -> ScanStats:
+        """One scan into the map: from one pose (3,), or deskewed, each of the S contiguous beam
+        segments from its own pose (S, 3) (the input gate's ``Admitted``)."""
+        poses = np.asarray(pose, dtype=float)
+        if poses.ndim == 1:
+            return local_map.update(poses, scan.ranges, scan.angle_min, scan.angle_increment,
+                                    scan.range_min, scan.range_max, mount)
+        ranges = np.asarray(scan.ranges, dtype=float).ravel()
+        total = ScanStats(beams=ranges.size)
+        for p, idx in zip(poses, np.array_split(np.arange(ranges.size), len(poses))):
+            if idx.size == 0:
+                continue
+            s = local_map.update(p, ranges[idx], scan.angle_min + scan.angle_increment * int(idx[0]),
+                                 scan.angle_increment, scan.range_min, scan.range_max, mount)
+            total.hits, total.no_return, total.invalid = (total.hits + s.hits, total.no_return + s.no_return,
+                                                          total.invalid + s.invalid)
+        return total

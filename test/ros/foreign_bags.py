@@ -47,6 +47,10 @@ class Spec:
     inf_beyond_max: bool = True  # False: far returns keep their range (limits that clip them)
     nan_fraction: float = 0.0  # beams reading NaN (seeded)
     intensities: bool = False
+    # each beam raycast from the pose at its time (the stamp is the first beam's); the sensor
+    # turns counter-clockwise, so a reversed listing has a negative time_increment. False: an
+    # instantaneous scan, time_increment 0
+    sweep: bool = True
     scan_hz: float = 10.0
     odom_hz: float = 20.0
     duration: float = 3.0
@@ -82,14 +86,29 @@ def beam_angles(spec: Spec) -> tuple[float, float, np.ndarray]:
     return amin, inc, amin + inc * np.arange(spec.beams)
 
 
-def ranges_at(spec: Spec, pose: np.ndarray) -> np.ndarray:
-    world = World("post", (-100.0, -100.0, 100.0, 100.0), np.zeros(3), np.zeros((0, 2)), circles=np.array([POST]))
+WORLD = World("post", (-100.0, -100.0, 100.0, 100.0), np.zeros(3), np.zeros((0, 2)), circles=np.array([POST]))
+
+
+def ranges_at(spec: Spec, pose: np.ndarray, beams: slice = slice(None)) -> np.ndarray:
     mount = spec.planar_mount
     _, _, angles = beam_angles(spec)
-    r = raycast(world, np.array(mount.origin(pose)), mount.world_angles(pose[2], angles))
+    r = raycast(WORLD, np.array(mount.origin(pose)), mount.world_angles(pose[2], angles[beams]))
     if spec.inf_beyond_max:
         r[r > spec.range_max] = np.inf
     return r
+
+
+def swept_ranges(spec: Spec, t: float) -> np.ndarray:
+    """As a rotating LiDAR measures them: entry i from the pose at t + its time (time_increment)."""
+    ti, n = 1.0 / spec.scan_hz / spec.beams, spec.beams
+    times = t + (np.arange(n)[::-1] if spec.reverse else np.arange(n)) * ti
+    return np.array([ranges_at(spec, pose_at(spec, times[i]), slice(i, i + 1))[0] for i in range(n)])
+
+
+def time_increment(spec: Spec) -> float:
+    if not spec.sweep:
+        return 0.0
+    return (-1.0 if spec.reverse else 1.0) / spec.scan_hz / spec.beams
 
 
 class _Out:
@@ -159,7 +178,7 @@ class _Out:
         n = len(ranges)
         return self.t("sensor_msgs/msg/LaserScan")(
             header=self.header(ns, frame), angle_min=float(amin), angle_max=float(amin + (n - 1) * inc),
-            angle_increment=float(inc), time_increment=float(1.0 / spec.scan_hz / n), scan_time=float(1.0 / spec.scan_hz),
+            angle_increment=float(inc), time_increment=time_increment(spec), scan_time=float(1.0 / spec.scan_hz),
             range_min=float(spec.range_min), range_max=float(spec.range_max),
             ranges=np.asarray(ranges, np.float32), intensities=np.asarray(intensities, np.float32))
 
@@ -211,7 +230,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
     for k in range(n_scan):
         t = k / spec.scan_hz
         ns = stamp(t)
-        ranges = ranges_at(spec, pose_at(spec, t)).astype(np.float32)
+        ranges = (swept_ranges(spec, t) if spec.sweep else ranges_at(spec, pose_at(spec, t))).astype(np.float32)
         if spec.nan_fraction > 0:
             ranges[rng.random(ranges.size) < spec.nan_fraction] = np.nan
         inten = rng.uniform(0, 1000, ranges.size) if spec.intensities else np.zeros(0)

@@ -417,3 +417,25 @@ def test_a_reversed_scan_keeps_its_beam_count_check():
     assert gate.scan_problem(0, scan, 0) is None
     bad = SimpleNamespace(**{**vars(ok), "angle_max": math.pi + 179 * inc})  # a span of 180 beams
     assert "ranges but the angles give 180 beams" in gate.scan_problem(0, cv.scan_of_msg(bad), 0)
+
+
+# -- a sweep at speed ------------------------------------------------------------------------------
+def _worst_post_error(costmap) -> float:
+    """Largest distance (m) from an occupied cell to the post's surface (the post is all there is)."""
+    rows, cols = np.nonzero(costmap.occupied)
+    res = costmap.resolution
+    x, y = costmap.origin[0] + (cols + 0.5) * res, costmap.origin[1] + (rows + 0.5) * res
+    assert x.size > 0
+    return float(np.abs(np.hypot(x - POST[0], y - POST[1]) - POST[2]).max())
+
+
+def test_a_log_at_speed_maps_the_post_where_it_stands_only_deskewed(tmp_path):
+    """A real LiDAR's beams are time_increment apart: at 4 m/s the post was mapped up to 0.4 m
+    behind where it stands (every cell from the pose of the first beam); each part of the sweep
+    from the pose of its own time, within the map's cells."""
+    bag = _bag(tmp_path, fmt="mcap", speed=4.0, duration=1.0, goal=(12.0, 6.0))
+    fixed = replay_bag(bag)
+    skewed = replay_bag(bag, overrides={"scan_deskew": False})
+    assert _worst_post_error(fixed.costmap) <= 0.08, _worst_post_error(fixed.costmap)
+    assert _worst_post_error(skewed.costmap) >= 0.15, _worst_post_error(skewed.costmap)
+    _sound(fixed)

@@ -79,20 +79,24 @@ def odom_msg(pose: np.ndarray, speed: float, yaw_rate: float, ns: int, frame: st
     return msg
 
 
-def scan_of_msg(msg: Any) -> Scan:
+def scan_of_msg(msg: Any, deskew: bool = True) -> Scan:
     """A LaserScan with ``angle_increment < 0`` (beams listed clockwise, as some drivers publish
     an inverted sensor) is the same set of beams listed the other way round: reversed here, so
-    the map, which needs increasing angles, fuses it instead of refusing it. Intensities are
-    not used."""
+    the map, which needs increasing angles, fuses it instead of refusing it. ``deskew``: keep the
+    message's ``time_increment`` (the navigator then fuses each part of the sweep from the pose
+    of its time); false, or a non-finite value: an instantaneous scan. Intensities are not used."""
     with np.errstate(invalid="ignore"):  # any NaN payload becomes NaN (an ignored beam), silently
         ranges = np.asarray(msg.ranges, dtype=float)
     amin, inc, amax = float(msg.angle_min), float(msg.angle_increment), float(msg.angle_max)
+    ti = float(getattr(msg, "time_increment", 0.0)) if deskew else 0.0
+    ti = ti if math.isfinite(ti) else 0.0
     if inc < 0 and math.isfinite(inc) and math.isfinite(amin) and ranges.size:
         first = amin + inc * (ranges.size - 1)  # the last beam listed is the most clockwise
         # angle_max keeps its distance to angle_min, so the gate's beam-count check still applies
         amin, inc, amax = first, -inc, first + (amin - amax)
         ranges = ranges[::-1].copy()
-    return Scan(ranges, amin, inc, float(msg.range_min), float(msg.range_max), amax)
+        ti = -ti  # the first entry now is the last beam measured
+    return Scan(ranges, amin, inc, float(msg.range_min), float(msg.range_max), amax, time_increment=ti)
 
 
 def scan_msg(ranges: np.ndarray, config: LidarConfig, ns: int, frame: str = "laser", rate: float = 10.0) -> LaserScan:
@@ -101,7 +105,7 @@ def scan_msg(ranges: np.ndarray, config: LidarConfig, ns: int, frame: str = "las
     msg.angle_min, msg.angle_max = float(config.angle_min), float(config.angle_max)
     msg.angle_increment = float(config.angle_increment)
     msg.scan_time = 1.0 / rate
-    msg.time_increment = msg.scan_time / config.num_beams
+    msg.time_increment = 0.0  # simulated scans are instantaneous at their stamp (nothing to deskew)
     msg.range_min, msg.range_max = float(config.range_min), float(config.range_max)
     msg.ranges = np.asarray(ranges, dtype=np.float32)
     return msg

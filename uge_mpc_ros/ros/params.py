@@ -56,6 +56,9 @@ class NodeParams:
         "threads of the compiled kernels (default: the cores available to the process; capped at those); plans "
         "are identical for any value; applied at configure", range=(1, 1024), read_only=True,
         doc_default="the cores available"))
+    scan_deskew: bool = field(default=True, metadata=param(
+        "fuse each part of a scan from the pose at its time (LaserScan.time_increment; the stamp is the first "
+        "beam's); false: from the pose at the stamp (a driver whose time_increment is wrong)"))
     base_frame: str = field(default="base_link", metadata=param(
         "frame of the odometry pose (rear axle): the LiDAR mount is looked up in TF as base_frame -> scan frame",
         read_only=True))

@@ -452,7 +452,8 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
             if scan[1].mount != last_mount and last_mount is not ...:
                 nav.map.clear()  # what was fused with the previous mount is void (as on the node)
             last_mount = scan[1].mount
-            nav.on_scan(*scan)
+            # a bag of a node that had no scan_deskew did not deskew (one without a config: default)
+            nav.on_scan(scan[0], scan[1] if values.get("scan_deskew", False) else replace(scan[1], time_increment=0.0))
         if use_recorded and "prev_v" in data.cycles[k]:
             # the node may have published outside its cycle (watchdog zeros, e-stop, deactivate):
             # its command stage limited this cycle from what it had sent, so must replay's

@@ -1,0 +1,130 @@
+"""Deskew: a LaserScan's beams are measured over its sweep (``time_increment`` apart, the stamp
+the first beam's time); a truck at speed moves and turns meanwhile. Each part of the sweep must
+be fused from the pose of its own time, or the whole map is shifted and rotated by the motion.
+
+Hand-made inputs (no Navigator, no ROS): exact raycast sweeps of posts from a truck on an arc,
+odometry at 100 Hz into the input gate, the admitted scans through scan fusion into the map."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros.frames import PlanarMount
+from uge_mpc_ros.input_gate import MAX_SEGMENTS, GateConfig, InputGate, Scan
+from uge_mpc_ros.lidar import raycast
+from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+from uge_mpc_ros.odometry import TrackConfig
+from uge_mpc_ros.scan_fusion import ScanFusion
+from uge_mpc_ros.world import World
+
+MS = 1_000_000
+N = 360
+INC = 2 * math.pi / N
+SWEEP_S = 0.1  # a 10 Hz LiDAR
+MOUNT = PlanarMount(0.25, 0.0, math.pi)  # the Slamtec mount: the first beam points forward
+POSTS = np.array([[3.0, 1.5, 0.2], [4.0, -2.0, 0.2], [-2.5, 3.0, 0.2], [1.0, -4.0, 0.2], [-4.0, -1.0, 0.2]])
+WORLD = World("posts", (-50.0, -50.0, 50.0, 50.0), np.zeros(3), np.zeros((0, 2)), circles=POSTS)
+
+
+def pose(t: float, v: float, w: float) -> np.ndarray:
+    """On an arc from the origin at speed v, yaw rate w."""
+    if abs(w) < 1e-9:
+        return np.array([v * t, 0.0, 0.0])
+    th = w * t
+    return np.array([v / w * math.sin(th), v / w * (1 - math.cos(th)), th])
+
+
+def sweep(t0: float, v: float, w: float) -> np.ndarray:
+    """Ranges as a rotating LiDAR measures them: beam i from the pose at t0 + i * SWEEP_S / N."""
+    angles = -math.pi + INC * np.arange(N)
+    out = np.empty(N)
+    for i, a in enumerate(angles):
+        p = pose(t0 + i * SWEEP_S / N, v, w)
+        out[i] = raycast(WORLD, np.array(MOUNT.origin(p)), MOUNT.world_angles(p[2], np.array([a])))[0]
+    out[out > 10.0] = np.inf
+    return out
+
+
+def mapped(v: float, w: float, deskew: bool) -> tuple[RollingCostmap, list[str]]:
+    faults: list[str] = []
+    gate = InputGate(GateConfig(TrackConfig(gap_s=0.5), 0.5, 0.1), faults, lambda: None)
+    fusion = ScanFusion(faults)
+    m = RollingCostmap(LocalMapConfig(size=20.0, resolution=0.05))
+    for k in range(0, 31):  # odometry at 100 Hz over 0.3 s
+        gate.on_odom(k * 10 * MS, pose(k * 0.01, v, w))
+    ti = SWEEP_S / N if deskew else 0.0
+    ranges = sweep(0.1, v, w)
+    scan = Scan(ranges, -math.pi, INC, 0.15, 10.0, math.pi - INC, time_increment=ti)
+    gate.begin_cycle(250 * MS)
+    gate.on_scan(100 * MS, scan)
+    assert fusion.fuse(gate.take_scans(250 * MS), 250 * MS, m, MOUNT) == 1, faults
+    return m, faults
+
+
+def worst_error(m: RollingCostmap) -> float:
+    """Largest distance (m) from an occupied cell to the nearest post's surface."""
+    rows, cols = np.nonzero(m.occupied)
+    res = m.config.resolution
+    x, y = m.origin[0] + (cols + 0.5) * res, m.origin[1] + (rows + 0.5) * res
+    d = np.hypot(x[:, None] - POSTS[:, 0], y[:, None] - POSTS[:, 1]) - POSTS[:, 2]
+    assert x.size > 0
+    return float(np.abs(d).min(axis=1).max())
+
+
+@pytest.mark.parametrize("v, w", [(4.0, 0.0), (4.0, 4.0), (2.0, -3.0)])
+def test_a_sweep_at_speed_is_mapped_where_the_posts_are(v, w):
+    skewed, _ = mapped(v, w, deskew=False)
+    fixed, faults = mapped(v, w, deskew=True)
+    # from the first beam's pose the posts are mapped off by up to the sweep's motion (0.4 m,
+    # or 0.4 rad at 4-5 m); each segment from its own pose, within a cell and a half
+    assert worst_error(skewed) > 0.25, worst_error(skewed)
+    assert worst_error(fixed) <= 0.08, (worst_error(fixed), faults)
+
+
+def test_standing_still_a_sweep_is_one_segment_and_the_same_map():
+    a, _ = mapped(0.0, 0.0, deskew=False)
+    b, _ = mapped(0.0, 0.0, deskew=True)
+    assert np.array_equal(a.log_odds, b.log_odds)
+
+
+def test_segments_are_bounded_and_follow_the_motion():
+    faults: list[str] = []
+    gate = InputGate(GateConfig(TrackConfig(gap_s=0.5), 0.5, 0.1), faults, lambda: None)
+    for k in range(31):
+        gate.on_odom(k * 10 * MS, pose(k * 0.01, 4.0, 4.6))
+    scan = Scan(np.full(N, np.inf), -math.pi, INC, 0.15, 10.0, time_increment=SWEEP_S / N)
+    poses = gate._sweep_poses(100 * MS, scan, gate.pose_at(100 * MS))
+    assert poses.shape == (MAX_SEGMENTS, 3)
+    # the first segment's pose is at the start of the sweep, the last at its end
+    assert np.allclose(poses[0], pose(0.1 + 2.5 / N * SWEEP_S, 4.0, 4.6), atol=2e-3)
+    assert np.allclose(poses[-1], pose(0.1 + (N - 3.5) / N * SWEEP_S, 4.0, 4.6), atol=2e-3)
+    # a reversed listing (negative time_increment): the first entry was measured last
+    rev = gate._sweep_poses(100 * MS, replace(scan, time_increment=-SWEEP_S / N), gate.pose_at(100 * MS))
+    assert np.allclose(rev[0], poses[-1], atol=2e-3) and np.allclose(rev[-1], poses[0], atol=2e-3)
+
+
+@pytest.mark.parametrize("ti", [1.0, -1.0, math.inf])
+def test_a_time_increment_beyond_any_lidar_is_refused_with_the_reason(ti):
+    faults: list[str] = []
+    gate = InputGate(GateConfig(TrackConfig(gap_s=0.5), 0.5, 0.1), faults, lambda: None)
+    gate.on_odom(0, np.zeros(3))
+    gate.begin_cycle(0)
+    gate.on_scan(0, Scan(np.full(N, 2.0), -math.pi, INC, 0.15, 10.0, time_increment=ti))
+    assert list(gate.take_scans(10 * MS)) == []
+    assert "sweep (more than 1 s): set scan_deskew false" in faults[-1], faults
+
+
+def test_the_end_of_a_sweep_after_the_newest_odometry_follows_its_velocity():
+    """The scan arrives when its sweep ends; odometry up to the sweep's start only (20 Hz)."""
+    faults: list[str] = []
+    gate = InputGate(GateConfig(TrackConfig(gap_s=0.5), 0.5, 0.1), faults, lambda: None)
+    for k in range(3):  # 0, 50, 100 ms
+        gate.on_odom(k * 50 * MS, pose(k * 0.05, 4.0, 2.0))
+    ahead = gate._beam_pose(190 * MS)
+    assert np.allclose(ahead, pose(0.19, 4.0, 2.0), atol=1e-9)  # on the arc it was driving
+    assert np.allclose(gate._beam_pose(500 * MS), gate._beam_pose(300 * MS))  # capped at 0.2 s ahead
+    assert gate._beam_pose(600 * MS) is not None and gate._beam_pose(600 * MS + 1) is None  # held until stale
