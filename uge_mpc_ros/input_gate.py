@@ -168,6 +168,10 @@ class InputGate:
             self._on_new_track()
         return None
 
+    def refuse_odom(self, reason: str) -> str:
+        """Count and name odometry refused before it reached the gate (the node's frame checks)."""
+        return self._refuse_odom(reason)
+
     def _refuse_odom(self, reason: str) -> str:
         self.odom_refused += 1
         self.faults.append(reason)

@@ -349,7 +349,19 @@ class ControllerNode(LifecycleNode):
         problem = cv.quaternion_problem(msg.pose.pose.orientation)
         if problem is not None:
             self._warn(f"odom: {problem}")
-        reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), cv.pose_of_odom(msg), msg.header.frame_id)
+        pose = cv.pose_of_odom(msg)
+        child, base = msg.child_frame_id.lstrip("/"), self.values["base_frame"]
+        if child and child != base and np.isfinite(pose).all():
+            # the pose of another frame of the vehicle: the footprint and the LiDAR are placed
+            # from base_frame's, so it is moved there through TF, or refused (never used as is)
+            pose, why = self.tf.base_pose_of(child, pose)
+            if pose is None:
+                reason = self.navigator.gate.refuse_odom(
+                    f"odom refused: child_frame_id {child!r} is not base_frame {base!r} and TF does not give "
+                    f"{base!r} -> {child!r} ({why}); set base_frame or publish the transform")
+                self._warn(f"{reason} ({self.navigator.odom_refused} refused)")
+                return
+        reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), pose, msg.header.frame_id)
         if reason is not None:
             self._warn(f"{reason} ({self.navigator.odom_refused} refused)")
         else:

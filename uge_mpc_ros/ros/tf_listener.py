@@ -19,6 +19,7 @@ import math
 import re
 import time
 
+import numpy as np
 from geometry_msgs.msg import TransformStamped
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
@@ -98,6 +99,20 @@ class TfListener:
             return None, (f"LiDAR mount {self.base_frame!r} -> {laser_frame!r} not from TF ({exc}): "
                           f"using the lidar_* parameters")
         return mount, f"LiDAR mount from TF {self.base_frame!r} -> {laser_frame!r}: {mount.describe()}"
+
+    def base_pose_of(self, child_frame: str, pose: np.ndarray) -> tuple[np.ndarray | None, str]:
+        """The base frame's planar pose from the pose of ``child_frame`` (an odometry whose
+        child_frame_id is another frame of the vehicle), through the latest base <-> child
+        transform; (None, why) when TF cannot give it."""
+        try:
+            offset = planar_mount(self.tree.lookup(child_frame, self.base_frame))  # base in child
+        except FrameError as exc:
+            return None, str(exc)
+        if offset.mirrored:
+            return None, f"{child_frame!r} is upside down relative to {self.base_frame!r}"
+        x, y, th = (float(v) for v in pose)
+        c, s = math.cos(th), math.sin(th)
+        return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""
 
     def goal_in(self, target_frame: str, frame_id: str, x: float, y: float) -> tuple[float, float] | None:
         """(x, y) given in ``frame_id`` expressed in ``target_frame`` (the odometry frame), with
