@@ -128,3 +128,45 @@ def test_the_end_of_a_sweep_after_the_newest_odometry_follows_its_velocity():
     assert np.allclose(ahead, pose(0.19, 4.0, 2.0), atol=1e-9)  # on the arc it was driving
     assert np.allclose(gate._beam_pose(500 * MS), gate._beam_pose(300 * MS))  # capped at 0.2 s ahead
     assert gate._beam_pose(600 * MS) is not None and gate._beam_pose(600 * MS + 1) is None  # held until stale
+
+
+# -- dense scans -----------------------------------------------------------------------------------
+class CountingMap(RollingCostmap):
+    traced = 0
+
+    def update(self, pose, ranges, *args, **kw):
+        self.traced += np.asarray(ranges).size
+        return super().update(pose, ranges, *args, **kw)
+
+
+@pytest.mark.parametrize("n", [3600, 20_000])
+def test_a_scan_denser_than_the_map_is_pooled_and_still_maps_every_post(n):
+    """20,000 beams (the most the gate admits) took 1.7 s to fuse on the shared machine (8 of
+    them per cycle: a 13 s cycle); beams closer than a cell at range_max are pooled, keeping
+    each group's nearest return."""
+    inc = 2 * math.pi / n
+    angles = -math.pi + inc * np.arange(n)
+    ranges = raycast(WORLD, np.array(MOUNT.origin(np.zeros(3))), MOUNT.world_angles(0.0, angles))
+    ranges[ranges > 10.0] = np.inf
+    ranges[::97] = np.nan  # a few invalid beams, counted as the scan's own
+    faults: list[str] = []
+    fusion = ScanFusion(faults)
+    m = CountingMap(LocalMapConfig(size=20.0, resolution=0.1))
+    fusion._update(m, np.zeros(3), Scan(ranges, -math.pi, inc, 0.15, 10.0), MOUNT)
+    assert m.traced <= 2 * (2 * math.pi * 10.0 / 0.1), m.traced  # at most two beams per cell at range_max
+    assert worst_error(m) <= 0.08
+    for x, y, r in POSTS:  # the face towards the sensor of every post is mapped
+        sx, sy = MOUNT.origin(np.zeros(3))
+        d = math.hypot(x - sx, y - sy)
+        fx, fy = x - r * (x - sx) / d, y - r * (y - sy) / d
+        rows, cols = np.nonzero(m.occupied)
+        cx, cy = m.origin[0] + (cols + 0.5) * 0.1, m.origin[1] + (rows + 0.5) * 0.1
+        assert np.hypot(cx - fx, cy - fy).min() <= 0.08, (x, y)
+    stats = fusion._update(CountingMap(LocalMapConfig()), np.zeros(3), Scan(ranges, -math.pi, inc, 0.15, 10.0), MOUNT)
+    assert stats.beams == n and stats.invalid == len(ranges[::97]) and stats.hits + stats.no_return == n - stats.invalid
+
+
+def test_a_scan_the_map_resolves_is_fused_beam_for_beam():
+    m = CountingMap(LocalMapConfig(size=20.0, resolution=0.1))
+    ScanFusion([])._update(m, np.zeros(3), Scan(sweep(0.0, 0.0, 0.0), -math.pi, INC, 0.15, 10.0), MOUNT)
+    assert m.traced == N

@@ -10,6 +10,7 @@ allowance must not extend its own freshness), is what the staleness check reads.
 
 from __future__ import annotations
 
+import math
 from typing import Iterable
 
 import numpy as np
@@ -54,18 +55,60 @@ class ScanFusion:
     @staticmethod
     def _update(local_map: RollingCostmap, pose: np.ndarray, scan, mount: PlanarMount) -> ScanStats:
         """One scan into the map: from one pose (3,), or deskewed, each of the S contiguous beam
-        segments from its own pose (S, 3) (the input gate's ``Admitted``)."""
+        segments from its own pose (S, 3) (the input gate's ``Admitted``). Beams denser than the
+        map can tell apart are pooled first (``pool_factor``); the counts are the scan's own."""
         poses = np.asarray(pose, dtype=float)
-        if poses.ndim == 1:
-            return local_map.update(poses, scan.ranges, scan.angle_min, scan.angle_increment,
-                                    scan.range_min, scan.range_max, mount)
         ranges = np.asarray(scan.ranges, dtype=float).ravel()
-        total = ScanStats(beams=ranges.size)
-        for p, idx in zip(poses, np.array_split(np.arange(ranges.size), len(poses))):
-            if idx.size == 0:
-                continue
-            s = local_map.update(p, ranges[idx], scan.angle_min + scan.angle_increment * int(idx[0]),
-                                 scan.angle_increment, scan.range_min, scan.range_max, mount)
-            total.hits, total.no_return, total.invalid = (total.hits + s.hits, total.no_return + s.no_return,
-                                                          total.invalid + s.invalid)
+        k = pool_factor(scan.angle_increment, scan.range_max, local_map.config.resolution)
+        if poses.ndim == 1 and k == 1:
+            return local_map.update(poses, ranges, scan.angle_min, scan.angle_increment,
+                                    scan.range_min, scan.range_max, mount)
+        n = ranges.size
+        if poses.ndim == 1:
+            poses, segment = poses[None], np.zeros(n, dtype=int)
+        else:
+            segment = np.repeat(np.arange(len(poses)), [len(a) for a in np.array_split(np.arange(n), len(poses))])
+        total = ScanStats(beams=n)
+        hit, no_return = _classes(ranges, scan.range_min, scan.range_max)
+        total.hits, total.no_return = int(hit.sum()), int(no_return.sum())
+        total.invalid = n - total.hits - total.no_return
+        amin, inc = scan.angle_min, scan.angle_increment
+        if k > 1:
+            ranges, segment = _pooled(ranges, hit, no_return, k), segment[np.minimum(np.arange(0, n, k) + k // 2, n - 1)]
+            amin, inc = amin + 0.5 * (k - 1) * inc, k * inc
+        for s_idx, p in enumerate(poses):
+            idx = np.flatnonzero(segment == s_idx)  # contiguous: segments follow the beam order
+            if idx.size:
+                local_map.update(p, ranges[idx], amin + inc * int(idx[0]), inc, scan.range_min, scan.range_max, mount)
         return total
+
+
+# A scan denser than the map (a 0.1 deg LiDAR on a 0.1 m grid) costs a ray trace per beam for
+# nothing: beams closer than POOL_SPACING cells apart at range_max are pooled into one.
+POOL_SPACING = 1.0
+
+
+def pool_factor(angle_increment: float, range_max: float, resolution: float) -> int:
+    """How many consecutive beams make one traced beam (1: none pooled)."""
+    if not (math.isfinite(angle_increment) and angle_increment > 0 and math.isfinite(range_max) and range_max > 0):
+        return 1  # the map refuses the header
+    return max(1, int(POOL_SPACING * resolution / range_max / angle_increment))
+
+
+def _classes(ranges: np.ndarray, range_min: float, range_max: float) -> tuple[np.ndarray, np.ndarray]:
+    """The map's classes of beams (local_map.RollingCostmap.update): returns, no returns."""
+    finite = np.isfinite(ranges)
+    with np.errstate(invalid="ignore"):
+        hit = finite & (ranges >= max(range_min, 1e-6)) & (ranges <= range_max)
+        return hit, np.isposinf(ranges) | (finite & (ranges > range_max))
+
+
+def _pooled(ranges: np.ndarray, hit: np.ndarray, no_return: np.ndarray, k: int) -> np.ndarray:
+    """Groups of ``k`` beams -> one: its nearest return (conservative), else no return (inf) if
+    any beam had none, else invalid (NaN)."""
+    groups = -(-ranges.size // k)
+    pad = groups * k - ranges.size
+    r = np.pad(np.where(hit, ranges, np.inf), (0, pad), constant_values=np.inf).reshape(groups, k)
+    h = np.pad(hit, (0, pad)).reshape(groups, k).any(axis=1)
+    nr = np.pad(no_return, (0, pad)).reshape(groups, k).any(axis=1)
+    return np.where(h, r.min(axis=1), np.where(nr, np.inf, np.nan))
