@@ -72,6 +72,15 @@ def test_a_watchdog_shorter_than_the_control_period_is_refused(node):
     assert _set(node, control_rate=2.0, safety_time=0.0, watchdog_timeout=0.75).successful  # together: fine
 
 
+def test_a_local_map_of_more_cells_than_memory_and_the_cycle_allow_is_refused(node):
+    """size 200 m at 0.01 m: 20,000 x 20,000 cells (1.6 GB a layer) was accepted and built at
+    the next cycle."""
+    result = _set(node, local_map__size=200.0, local_map__resolution=0.01)
+    assert not result.successful and "is 20000 x 20000 cells, more than 2000 per side" in result.reason, result.reason
+    assert node.get_parameter("local_map.resolution").value == 0.1
+    assert _set(node, local_map__size=40.0, local_map__resolution=0.05).successful  # 800 x 800
+
+
 def test_the_combination_checks_without_ros():
     check_node_values({"control_rate": 10.0, "watchdog_timeout": 0.15})
     with pytest.raises(ValueError, match="between ordinary cycles"):

@@ -15,6 +15,7 @@ through, and the node returns that text as the reason.
 
 from __future__ import annotations
 
+import math
 from dataclasses import MISSING, Field, dataclass, field, fields
 from functools import lru_cache
 from typing import Any, Iterator, Mapping, get_type_hints
@@ -297,9 +298,20 @@ def goal_from_values(values: Mapping[str, Any]) -> np.ndarray | None:
 WATCHDOG_PERIODS = 1.5
 
 
+# The local map is rebuilt into a costmap every cycle: 1000 x 1000 cells took ~0.33 s per cycle on
+# the shared development machine; 20,000 x 20,000 (size 200 m at 0.01 m) would be 1.6 GB per layer.
+MAX_MAP_CELLS_PER_SIDE = 2000
+
+
 def check_node_values(values: Mapping[str, Any]) -> None:
-    """ValueError for node parameters that are invalid only together with the navigator's."""
+    """ValueError for node parameters that are invalid only together (with each other or with
+    the navigator's)."""
     v = {**default_values(), **values}
+    cells = math.ceil(float(v["local_map.size"]) / float(v["local_map.resolution"]))
+    if cells > MAX_MAP_CELLS_PER_SIDE:
+        raise ValueError(f"local_map.size={v['local_map.size']:g} m at local_map.resolution={v['local_map.resolution']:g} m "
+                         f"is {cells} x {cells} cells, more than {MAX_MAP_CELLS_PER_SIDE} per side (memory and "
+                         f"cycle time): use a coarser resolution or a smaller window")
     period = 1.0 / float(v["control_rate"])
     if float(v["watchdog_timeout"]) < WATCHDOG_PERIODS * period - 1e-9:
         raise ValueError(f"watchdog_timeout={v['watchdog_timeout']:g} s is shorter than {WATCHDOG_PERIODS:g} control "
