@@ -120,3 +120,31 @@ def test_the_watchdog_relays_replaces_non_finite_commands_and_zeroes_silence(pro
     client.spin_until(lambda: len(out) > n + 5 and out[-1] == (0.0, 0.0), 20.0, "zeros after the silence")
     assert all(math.isfinite(v) and math.isfinite(w) for v, w in out)  # the NaN never went out
     assert_running(dog)
+
+
+@pytest.mark.dds
+def test_the_watchdogs_zero_drive_keeps_the_steering_last_relayed(domain_id):
+    """A zero that snapped the wheels straight at speed changed the path of the stop."""
+    import rclpy
+    from ackermann_msgs.msg import AckermannDriveStamped
+
+    from uge_mpc_ros.ros.cmd_watchdog import CmdWatchdog
+
+    rclpy.init(domain_id=domain_id)
+    dog = None
+    try:
+        dog = CmdWatchdog()
+        sent = []
+        dog.drive_pub.publish = sent.append  # what goes out, in this process
+        msg = AckermannDriveStamped()
+        msg.drive.speed, msg.drive.steering_angle = 3.0, 0.3
+        dog._on_drive(msg)
+        dog.publish_zero("drive")
+        assert sent[-1].drive.speed == 0.0 and sent[-1].drive.steering_angle == pytest.approx(0.3)
+        msg.drive.speed, msg.drive.steering_angle = math.nan, -0.2  # refused: zero, the last good steering
+        dog._on_drive(msg)
+        assert sent[-1].drive.speed == 0.0 and sent[-1].drive.steering_angle == pytest.approx(0.3)
+    finally:
+        if dog is not None:
+            dog.destroy_node()
+        rclpy.try_shutdown()

@@ -5,7 +5,9 @@ a drive that holds its last command driving blind: ``/cmd_vel`` has no stamp, an
 tells the drive that commands stopped. This node relays ``/cmd_vel_in`` -> ``/cmd_vel``
 (Twist) and ``/drive_in`` -> ``/drive`` (AckermannDriveStamped) as they arrive, and publishes
 zero on an output whose input has been silent for longer than ``timeout`` (default 0.25 s),
-again every ``1 / zero_rate`` s while it stays silent (also before the first command). Time is
+again every ``1 / zero_rate`` s while it stays silent (also before the first command); the zero
+on ``/drive`` keeps the steering angle last relayed (a stop on the arc being driven, as the
+controller's own stops: a steering snap to straight at speed changes the path). Time is
 the steady clock: a ROS-time jump neither starts nor hides a stall. A non-finite command is
 replaced by zero.
 
@@ -27,7 +29,7 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-from .runtime import StartupError, run_node
+from .runtime import StartupError, refuse_unknown_parameters, run_node
 
 NAME = "cmd_watchdog"
 
@@ -66,6 +68,7 @@ class CmdWatchdog(Node):
         self.declare_parameter("zero_rate", 20.0, ParameterDescriptor(
             description="zero commands per second while the input is silent (the check rate too)", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=1.0, to_value=1000.0, step=0.0)]))
+        refuse_unknown_parameters(self)  # a misspelt "timout" would leave the default unseen
         timeout = float(self.get_parameter("timeout").value)
         rate = float(self.get_parameter("zero_rate").value)
         if not (0.01 <= timeout <= 10.0 and 1.0 <= rate <= 1000.0):
@@ -73,6 +76,7 @@ class CmdWatchdog(Node):
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.gates = {"cmd_vel": Gate(timeout), "drive": Gate(timeout)}
         self.relayed = self.zeros = self.stalls = self.refused = 0
+        self.steering = 0.0  # the steering angle last relayed on /drive (held by its zeros)
         qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)  # as the controller publishes
         self.twist_pub = self.create_publisher(Twist, "/cmd_vel", qos)
         self.drive_pub = self.create_publisher(AckermannDriveStamped, "/drive", qos)
@@ -103,12 +107,15 @@ class CmdWatchdog(Node):
         if not _finite(d.speed, d.steering_angle, d.steering_angle_velocity, d.acceleration, d.jerk):
             self.refused += 1
             msg = self._zero_drive()
+        else:
+            self.steering = float(d.steering_angle)
         self.drive_pub.publish(msg)
         self.relayed += 1
 
     def _zero_drive(self) -> AckermannDriveStamped:
         msg = AckermannDriveStamped()
         msg.header.stamp = self.get_clock().now().to_msg()
+        msg.drive.steering_angle = self.steering
         return msg
 
     def _check(self) -> None:
