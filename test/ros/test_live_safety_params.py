@@ -58,6 +58,9 @@ def test_a_shrunk_footprint_and_a_longer_watchdog_are_announced(node, capfd):
     assert _set(node, visualize=True).successful  # not a safety setting: info only
     err = capfd.readouterr().err
     assert "parameter(s) changed: visualize False -> True" in err and "[WARN]" not in err, err
+    same = list(node.get_parameter("uge.process_noise").value)  # an array re-set to its value: no change
+    assert _set(node, uge__process_noise=same).successful
+    assert "changed" not in capfd.readouterr().err
 
 
 def test_a_watchdog_shorter_than_the_control_period_is_refused(node):

@@ -315,8 +315,11 @@ class ControllerNode(LifecycleNode):
     def _announce_changes(self, old: dict) -> None:
         """Every live change in the log; a safety setting's as a warning, and a check it turns off
         or weakens as an error, so nothing on a running vehicle changes unseen."""
-        changed = {k: (old[k], v) for k, v in self.values.items()
-                   if old.get(k) != v and k not in ("goal_x", "goal_y", "goal_enabled")}  # goals: _on_goal logs
+        def plain(v):  # ROS arrays arrive as array.array, defaults are lists
+            return tuple(v) if isinstance(v, (list, tuple)) or type(v).__name__ == "array" else v
+
+        changed = {k: (plain(old[k]), plain(v)) for k, v in self.values.items()
+                   if plain(old.get(k)) != plain(v) and k not in ("goal_x", "goal_y", "goal_enabled")}  # _on_goal logs
         safety = {k: ov for k, ov in changed.items() if is_safety_parameter(k)}
         if not changed:
             return
