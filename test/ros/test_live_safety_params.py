@@ -5,6 +5,8 @@ rclpy's own set_parameters (the path of the SetParameters service); the log is r
 
 from __future__ import annotations
 
+import array
+
 import pytest
 from rclpy.parameter import Parameter
 
@@ -59,7 +61,7 @@ def test_a_shrunk_footprint_and_a_longer_watchdog_are_announced(node, capfd):
     err = capfd.readouterr().err
     assert "parameter(s) changed: visualize False -> True" in err and "[WARN]" not in err, err
     same = list(node.get_parameter("uge.process_noise").value)  # an array re-set to its value: no change
-    assert _set(node, uge__process_noise=same).successful
+    assert _set(node, uge__process_noise=array.array("d", same)).successful  # as the service delivers it
     assert "changed" not in capfd.readouterr().err
 
 
