@@ -93,3 +93,23 @@ def test_the_combination_checks_without_ros():
     assert safety_notes({"safety_time": 0.3, "watchdog_timeout": 0.3}) == []
     assert any("OFF" in n for n in safety_notes({"safety_time": 0.0}))
     assert any("actuator_limits is false" in n for n in safety_notes({"safety_time": 0.3, "vehicle.actuator_limits": False}))
+
+
+def test_a_release_on_an_e_stop_topic_with_two_publishers_is_warned(node, capfd):
+    """std_msgs/Bool names no sender: one button's false releases another's stop. Said loudly."""
+    import time
+
+    from std_msgs.msg import Bool
+
+    pubs = [node.create_publisher(Bool, "e_stop", 10) for _ in range(2)]
+    deadline = time.monotonic() + 30.0
+    while node._estop_sub.get_publisher_count() < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)  # graph discovery of our own publishers: a condition, with a timeout
+    assert node._estop_sub.get_publisher_count() == 2
+    capfd.readouterr()
+    node._on_estop("topic", True)
+    node._on_estop("topic", False)
+    err = capfd.readouterr().err
+    assert "e_stop has 2 publishers: a false from any of them releases a stop another holds" in err, err
+    for p in pubs:
+        node.destroy_publisher(p)

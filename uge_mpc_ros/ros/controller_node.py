@@ -131,7 +131,7 @@ class ControllerNode(LifecycleNode):
         self.diag_pub = self._publisher(DiagnosticArray, "/diagnostics", QoSProfile(depth=10))
         self.config_pub = self._publisher(String, "~/config", LATCHED)
         self.goal_status_pub = self._publisher(String, "~/goal_status", LATCHED)
-        self._subscription(Bool, "e_stop", lambda m: self._on_estop("topic", bool(m.data)),
+        self._estop_sub = self._subscription(Bool, "e_stop", lambda m: self._on_estop("topic", bool(m.data)),
                            QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self.create_service(SetBool, "~/enable", self._on_enable)
         self._publish_goal_status()
@@ -413,6 +413,11 @@ class ControllerNode(LifecycleNode):
             self.get_logger().error(f"E-STOP: {self.estop.describe()}; zero commands until released")
         elif changed:
             self.get_logger().warning(f"e-stop released: {self.estop.describe()}")
+        if source == "topic" and not stop and self._estop_sub.get_publisher_count() > 1:
+            # a Bool carries no sender (nor does rclpy's MessageInfo): any publisher's false
+            # releases the stop another one holds, e.g. a dashboard's heartbeat a remote's stop
+            self._warn(f"e_stop has {self._estop_sub.get_publisher_count()} publishers: a false from any of them "
+                       f"releases a stop another holds; give each button its own node or use ~/enable", every=10.0)
         return changed
 
     def _on_enable(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
