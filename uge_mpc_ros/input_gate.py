@@ -54,6 +54,7 @@ class Scan:
     # first beam's time); negative: the entries run backwards in time (a reversed listing).
     # 0: an instantaneous scan (simulators), fused from the pose at its stamp.
     time_increment: float = 0.0
+    frame: str = ""  # header.frame_id (each LiDAR's mount is tracked by its frame)
 
     def beam_times(self) -> np.ndarray:
         """Seconds after the stamp at which each entry of ``ranges`` was measured."""

@@ -111,3 +111,18 @@ def test_the_map_is_void_only_when_the_mount_in_effect_changes():
     _static(tf, transform_msg("base_link", "laser", (0.25, 0.0, 0.2), quaternion_of(yaw=math.pi), 0))
     mount, changed = tf.scan_mount("laser", params)
     assert changed and mount != params
+
+
+def test_two_lidars_on_one_topic_keep_their_mounts_and_the_map():
+    """Front and rear LiDAR publishing on one scan topic: the frames alternate. The mount in
+    effect changed at every scan, so the node cleared its map at every scan (and logged it)."""
+    node = _Node()
+    tf = TfListener(node, "base_link")
+    _static(tf, transform_msg("base_link", "front", (0.6, 0.0, 0.2), quaternion_of(), 0),
+            transform_msg("base_link", "rear", (-0.1, 0.0, 0.2), quaternion_of(yaw=math.pi), 0))
+    seen = [tf.scan_mount(frame) for frame in ("front", "rear") * 5]
+    assert not any(changed for _, changed in seen)
+    assert {m.x for m, _ in seen} == {0.6, -0.1}
+    assert len(node.log.lines) == 2  # each mount logged once
+    _static(tf, transform_msg("base_link", "rear", (-0.2, 0.0, 0.2), quaternion_of(yaw=math.pi), 0))
+    assert tf.scan_mount("front")[1] is False and tf.scan_mount("rear")[1] is True  # the rear one moved

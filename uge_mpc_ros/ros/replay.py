@@ -334,7 +334,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
             if previous is not ... and mount != previous:
                 changes += 1
             previous = mount
-            data.scans.append((ns, replace(scan, mount=mount)))
+            data.scans.append((ns, replace(scan, mount=mount, frame=frame)))
         else:
             goal, frame = payload
             frame = frame.lstrip("/")
@@ -429,7 +429,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     nav.warm_up()
     applied = first_values
     oi = si = 0
-    last_mount: Any = ...  # the mount of the previous scan (...: none yet)
+    last_mount: dict[str, Any] = {}  # frame -> the mount of its previous scan
     cycles: list[ReplayCycle] = []
     plans: list[np.ndarray] = []
     for k, (stamp, odom_until, scan_until, fused) in enumerate(schedule):
@@ -449,9 +449,10 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         while si < len(data.scans) and data.scans[si][0] <= scan_until:
             si += 1
         for scan in data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]:
-            if scan[1].mount != last_mount and last_mount is not ...:
-                nav.map.clear()  # what was fused with the previous mount is void (as on the node)
-            last_mount = scan[1].mount
+            previous = last_mount.get(scan[1].frame, ...)
+            if previous is not ... and scan[1].mount != previous:
+                nav.map.clear()  # what this LiDAR fused with its previous mount is void (as on the node)
+            last_mount[scan[1].frame] = scan[1].mount
             # a bag of a node that had no scan_deskew did not deskew (one without a config: default)
             nav.on_scan(scan[0], scan[1] if values.get("scan_deskew", False) else replace(scan[1], time_increment=0.0))
         if use_recorded and "prev_v" in data.cycles[k]:

@@ -53,8 +53,7 @@ class TfListener:
         self.refused = 0  # transforms refused (invalid, loop, re-parented)
         self._warned: dict[str, float] = {}
         self._mounts: dict[str, tuple[int, PlanarMount | None, str]] = {}  # frame -> (tree version, mount, note)
-        self._last_note: str | None = None
-        self._last_mount: PlanarMount | None = None
+        self._last: dict[str, tuple[PlanarMount | None, str]] = {}  # frame -> (mount in effect, note logged)
         node.create_subscription(TFMessage, "/tf", lambda m: self._on_tf(m, False), TF_QOS)
         node.create_subscription(TFMessage, "/tf_static", lambda m: self._on_tf(m, True), TF_STATIC_QOS)
 
@@ -80,14 +79,16 @@ class TfListener:
             self._mounts[laser_frame] = cached
         _, mount, note = cached
         effective = mount if mount is not None else fallback
-        changed = self._last_note is not None and effective != self._last_mount
-        self._last_mount = effective
-        if note != self._last_note:
+        # per frame: two LiDARs on one topic (front and rear) alternate frames, and each keeps
+        # its own mount; only a change of one sensor's mount voids what it fused
+        seen = self._last.get(laser_frame)
+        changed = seen is not None and effective != seen[0]
+        if seen is None or note != seen[1]:
             if mount is not None:  # two call sites: rclpy refuses a severity change at one
                 self.node.get_logger().info(note)
             else:
                 self.node.get_logger().warning(note)
-            self._last_note = note
+        self._last[laser_frame] = (effective, note)
         return mount, changed
 
     def _resolve(self, laser_frame: str) -> tuple[PlanarMount | None, str]:
