@@ -170,3 +170,30 @@ def test_a_scan_the_map_resolves_is_fused_beam_for_beam():
     m = CountingMap(LocalMapConfig(size=20.0, resolution=0.1))
     ScanFusion([])._update(m, np.zeros(3), Scan(sweep(0.0, 0.0, 0.0), -math.pi, INC, 0.15, 10.0), MOUNT)
     assert m.traced == N
+
+
+def test_a_long_range_lidar_is_traced_only_as_far_as_the_window_reaches():
+    """A 30 m / 100 m LiDAR (range_max) was traced to range_max through a 20 m window: 2.2x / 5x
+    the work of a 10 m one for cells that do not exist. Now to the window's farthest cell; the
+    map is the same inside the window, and a return beyond it clears the ray to the edge."""
+    n = 1081
+    inc = 4.7 / (n - 1)
+    angles = -2.35 + inc * np.arange(n)
+    ranges = raycast(WORLD, np.array(MOUNT.origin(np.zeros(3))), MOUNT.world_angles(0.0, angles))
+    ranges[ranges > 10.0] = 25.0  # a far wall all round, outside the window
+    maps = {}
+    for rmax in (30.0, 100.0):
+        m = CountingMap(LocalMapConfig(size=20.0, resolution=0.1))
+        calls = []
+        original = m.update
+        m.update = lambda pose, r, amin, ainc, rmin, rm, mount, _c=calls, _o=original: (_c.append(rm), _o(
+            pose, r, amin, ainc, rmin, rm, mount))[1]
+        stats = ScanFusion._update(m, np.zeros(3), Scan(ranges, -2.35, inc, 0.15, rmax), MOUNT)
+        assert max(calls) <= 20.0 / math.sqrt(2) + 0.25 + 0.2 + 1e-9, calls
+        assert stats.hits == n  # every return still counts as one
+        maps[rmax] = m
+    # reference: the same beams traced in full (the map's own update, every beam to range_max)
+    full = RollingCostmap(LocalMapConfig(size=20.0, resolution=0.1))
+    full.update(np.zeros(3), ranges, -2.35, inc, 0.15, 100.0, MOUNT)
+    assert np.array_equal(maps[30.0].occupied, full.occupied) and np.array_equal(maps[100.0].occupied, full.occupied)
+    assert worst_error(maps[100.0]) <= 0.08

@@ -19,3 +19,13 @@ for n in (360, 3600, 20000):
     before = best(lambda: m.update(np.zeros(3), r, -math.pi, inc, 0.1, 10.0, mount))
     after = best(lambda: ScanFusion._update(m, np.zeros(3), Scan(r, -math.pi, inc, 0.1, 10.0), mount))
     print(f"{n} beams: every beam traced {before:.0f} ms, pooled {after:.0f} ms")
+for rmax in (10.0, 30.0, 100.0):  # a long-range LiDAR (1081 beams over 270 deg) through the 20 m window
+    r = np.full(1081, np.inf); r[::5] = 25.0
+    def best(f):
+        out = 9.0
+        for _ in range(3):
+            t = time.perf_counter(); f(); out = min(out, time.perf_counter() - t)
+        return out * 1e3
+    before = best(lambda: m.update(np.zeros(3), r, -2.35, 4.7 / 1080, 0.1, rmax, mount))
+    after = best(lambda: ScanFusion._update(m, np.zeros(3), Scan(r, -2.35, 4.7 / 1080, 0.1, rmax), mount))
+    print(f"1081 beams, range_max {rmax:g} m: traced to range_max {before:.0f} ms, to the window {after:.0f} ms")

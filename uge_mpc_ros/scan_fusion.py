@@ -59,8 +59,12 @@ class ScanFusion:
         map can tell apart are pooled first (``pool_factor``); the counts are the scan's own."""
         poses = np.asarray(pose, dtype=float)
         ranges = np.asarray(scan.ranges, dtype=float).ravel()
-        k = pool_factor(scan.angle_increment, scan.range_max, local_map.config.resolution)
-        if poses.ndim == 1 and k == 1:
+        cfg = local_map.config
+        # no cell of the window lies farther from the sensor than this: tracing beyond is waste
+        reach = cfg.size / math.sqrt(2.0) + math.hypot(mount.x, mount.y) + 2 * cfg.resolution
+        range_max = min(scan.range_max, reach) if math.isfinite(scan.range_max) else scan.range_max
+        k = pool_factor(scan.angle_increment, range_max, cfg.resolution)
+        if poses.ndim == 1 and k == 1 and range_max == scan.range_max:
             return local_map.update(poses, ranges, scan.angle_min, scan.angle_increment,
                                     scan.range_min, scan.range_max, mount)
         n = ranges.size
@@ -73,13 +77,16 @@ class ScanFusion:
         total.hits, total.no_return = int(hit.sum()), int(no_return.sum())
         total.invalid = n - total.hits - total.no_return
         amin, inc = scan.angle_min, scan.angle_increment
+        if range_max < scan.range_max:  # a return beyond the window: free space up to its edge
+            beyond = hit & (ranges > range_max)
+            ranges, hit, no_return = np.where(beyond, np.inf, ranges), hit & ~beyond, no_return | beyond
         if k > 1:
             ranges, segment = _pooled(ranges, hit, no_return, k), segment[np.minimum(np.arange(0, n, k) + k // 2, n - 1)]
             amin, inc = amin + 0.5 * (k - 1) * inc, k * inc
         for s_idx, p in enumerate(poses):
             idx = np.flatnonzero(segment == s_idx)  # contiguous: segments follow the beam order
             if idx.size:
-                local_map.update(p, ranges[idx], amin + inc * int(idx[0]), inc, scan.range_min, scan.range_max, mount)
+                local_map.update(p, ranges[idx], amin + inc * int(idx[0]), inc, scan.range_min, range_max, mount)
         return total
 
 
