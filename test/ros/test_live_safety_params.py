@@ -57,6 +57,9 @@ def test_a_shrunk_footprint_and_a_longer_watchdog_are_announced(node, capfd):
     assert _set(node, watchdog_timeout=2.0).successful
     err = capfd.readouterr().err
     assert "[ERROR]" in err and "watchdog_timeout 2 s is longer than safety_time 0.3 s" in err, err
+    assert _set(node, scan_deskew=False).successful  # the map is built differently: a warning
+    err = capfd.readouterr().err
+    assert "[WARN]" in err and "scan_deskew True -> False" in err, err
     assert _set(node, visualize=True).successful  # not a safety setting: info only
     err = capfd.readouterr().err
     assert "parameter(s) changed: visualize False -> True" in err and "[WARN]" not in err, err

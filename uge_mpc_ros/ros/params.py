@@ -336,7 +336,7 @@ def safety_notes(values: Mapping[str, Any]) -> list[str]:
 # The parameters an operator must hear about when they change on a running vehicle.
 SAFETY_PREFIXES = ("vehicle.", "local_map.")
 SAFETY_NAMES = frozenset({"safety_time", "stale_timeout", "watchdog_timeout", "control_rate", "goal_approach",
-                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down"})
+                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down", "scan_deskew"})
 
 
 def is_safety_parameter(name: str) -> bool:
