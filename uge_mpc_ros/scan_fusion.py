@@ -10,11 +10,14 @@ allowance must not extend its own freshness), is what the staleness check reads.
 
 from __future__ import annotations
 
+import math
 from typing import Iterable
+
+import numpy as np
 
 from .frames import PlanarMount
 from .input_gate import Admitted
-from .local_map import RollingCostmap
+from .local_map import RollingCostmap, ScanStats
 
 
 class ScanFusion:
@@ -35,8 +38,7 @@ class ScanFusion:
         fused = 0
         for stamp, scan, pose in scans:
             try:
-                stats = local_map.update(pose, scan.ranges, scan.angle_min, scan.angle_increment,
-                                         scan.range_min, scan.range_max, scan.mount or mount)
+                stats = self._update(local_map, pose, scan, scan.mount or mount)
             except ValueError as exc:  # malformed header
                 self.refused += 1
                 self.faults.append(f"scan refused: {exc}")
@@ -49,3 +51,71 @@ class ScanFusion:
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
         return fused
+
+    @staticmethod
+    def _update(local_map: RollingCostmap, pose: np.ndarray, scan, mount: PlanarMount) -> ScanStats:
+        """One scan into the map: from one pose (3,), or deskewed, each of the S contiguous beam
+        segments from its own pose (S, 3) (the input gate's ``Admitted``). Beams denser than the
+        map can tell apart are pooled first (``pool_factor``); the counts are the scan's own."""
+        poses = np.asarray(pose, dtype=float)
+        ranges = np.asarray(scan.ranges, dtype=float).ravel()
+        cfg = local_map.config
+        # no cell of the window lies farther from the sensor than this: tracing beyond is waste
+        reach = cfg.size / math.sqrt(2.0) + math.hypot(mount.x, mount.y) + 2 * cfg.resolution
+        range_max = min(scan.range_max, reach) if math.isfinite(scan.range_max) else scan.range_max
+        k = pool_factor(scan.angle_increment, range_max, cfg.resolution)
+        if poses.ndim == 1 and k == 1 and range_max == scan.range_max:
+            return local_map.update(poses, ranges, scan.angle_min, scan.angle_increment,
+                                    scan.range_min, scan.range_max, mount)
+        n = ranges.size
+        if poses.ndim == 1:
+            poses, segment = poses[None], np.zeros(n, dtype=int)
+        else:
+            segment = np.repeat(np.arange(len(poses)), [len(a) for a in np.array_split(np.arange(n), len(poses))])
+        total = ScanStats(beams=n)
+        hit, no_return = _classes(ranges, scan.range_min, scan.range_max)
+        total.hits, total.no_return = int(hit.sum()), int(no_return.sum())
+        total.invalid = n - total.hits - total.no_return
+        amin, inc = scan.angle_min, scan.angle_increment
+        if range_max < scan.range_max:  # a return beyond the window: free space up to its edge
+            beyond = hit & (ranges > range_max)
+            ranges, hit, no_return = np.where(beyond, np.inf, ranges), hit & ~beyond, no_return | beyond
+        if k > 1:
+            ranges, segment = _pooled(ranges, hit, no_return, k), segment[np.minimum(np.arange(0, n, k) + k // 2, n - 1)]
+            amin, inc = amin + 0.5 * (k - 1) * inc, k * inc
+        for s_idx, p in enumerate(poses):
+            idx = np.flatnonzero(segment == s_idx)  # contiguous: segments follow the beam order
+            if idx.size:
+                local_map.update(p, ranges[idx], amin + inc * int(idx[0]), inc, scan.range_min, range_max, mount)
+        return total
+
+
+# A scan denser than the map (a 0.1 deg LiDAR on a 0.1 m grid) costs a ray trace per beam for
+# nothing: beams closer than POOL_SPACING cells apart at range_max are pooled into one.
+POOL_SPACING = 1.0
+
+
+def pool_factor(angle_increment: float, range_max: float, resolution: float) -> int:
+    """How many consecutive beams make one traced beam (1: none pooled)."""
+    if not (math.isfinite(angle_increment) and angle_increment > 0 and math.isfinite(range_max) and range_max > 0):
+        return 1  # the map refuses the header
+    return max(1, int(POOL_SPACING * resolution / range_max / angle_increment))
+
+
+def _classes(ranges: np.ndarray, range_min: float, range_max: float) -> tuple[np.ndarray, np.ndarray]:
+    """The map's classes of beams (local_map.RollingCostmap.update): returns, no returns."""
+    finite = np.isfinite(ranges)
+    with np.errstate(invalid="ignore"):
+        hit = finite & (ranges >= max(range_min, 1e-6)) & (ranges <= range_max)
+        return hit, np.isposinf(ranges) | (finite & (ranges > range_max))
+
+
+def _pooled(ranges: np.ndarray, hit: np.ndarray, no_return: np.ndarray, k: int) -> np.ndarray:
+    """Groups of ``k`` beams -> one: its nearest return (conservative), else no return (inf) if
+    any beam had none, else invalid (NaN)."""
+    groups = -(-ranges.size // k)
+    pad = groups * k - ranges.size
+    r = np.pad(np.where(hit, ranges, np.inf), (0, pad), constant_values=np.inf).reshape(groups, k)
+    h = np.pad(hit, (0, pad)).reshape(groups, k).any(axis=1)
+    nr = np.pad(no_return, (0, pad)).reshape(groups, k).any(axis=1)
+    return np.where(h, r.min(axis=1), np.where(nr, np.inf, np.nan))

@@ -54,8 +54,9 @@ from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .footprint import footprint_msg
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
-from .params import SPEC_BY_NAME, SPECS, descriptor, goal_from_values, ros_value, settings_from_values
-from .runtime import StartupError, run_node
+from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
+                     ros_value, safety_notes, settings_from_values)
+from .runtime import StartupError, refuse_unknown_parameters, run_node
 from .safety_thread import SafetyThread
 from .tf_listener import TfListener
 
@@ -96,6 +97,7 @@ class ControllerNode(LifecycleNode):
         super().__init__(NAME)
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))
+        refuse_unknown_parameters(self)  # a misspelt name in the params file must not pass unseen
         self.values = {spec.name: self.get_parameter(spec.name).value for spec in SPECS}
         self.navigator: Navigator | None = None
         self.estop = EStop()
@@ -129,7 +131,7 @@ class ControllerNode(LifecycleNode):
         self.diag_pub = self._publisher(DiagnosticArray, "/diagnostics", QoSProfile(depth=10))
         self.config_pub = self._publisher(String, "~/config", LATCHED)
         self.goal_status_pub = self._publisher(String, "~/goal_status", LATCHED)
-        self._subscription(Bool, "e_stop", lambda m: self._on_estop("topic", bool(m.data)),
+        self._estop_sub = self._subscription(Bool, "e_stop", lambda m: self._on_estop("topic", bool(m.data)),
                            QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self.create_service(SetBool, "~/enable", self._on_enable)
         self._publish_goal_status()
@@ -173,6 +175,7 @@ class ControllerNode(LifecycleNode):
         try:
             settings = settings_from_values(self.values)
             goal = goal_from_values(self.values)
+            check_node_values(self.values)
         except ValueError as exc:
             self._configure_error = f"invalid parameters: {exc}"
             self.get_logger().error(f"configure refused: {self._configure_error}")
@@ -270,9 +273,10 @@ class ControllerNode(LifecycleNode):
                  f"watchdog_timeout {self.values['watchdog_timeout']:g} s, goal_radius {s.cost.goal_radius:g} m, "
                  f"lidar_offset {nav.lidar_offset:g} m, use_sim_time {self._sim_time()}, "
                  f"e-stop {self.estop.describe()}")
-        if nav.safety_time <= 0.0:
-            log.warning("collision monitor is OFF (safety_time 0): commands are not checked against the map. "
-                        "The vehicle params file (config/uge_mpc.yaml, keyed /**) sets 0.3 s: was it loaded?")
+        for note in safety_notes(self.values):
+            if note.startswith("collision monitor is OFF"):
+                note += ". The vehicle params file (config/uge_mpc.yaml, keyed /**) sets 0.3 s: was it loaded?"
+            log.warning(note)
 
     # -- parameters -------------------------------------------------------------------------------
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
@@ -283,6 +287,7 @@ class ControllerNode(LifecycleNode):
         try:
             settings_from_values(values)
             goal_from_values(values)
+            check_node_values(values)
         except ValueError as exc:
             names = ", ".join(p.name for p in ours)
             return SetParametersResult(successful=False, reason=f"refused ({names}): {exc}")
@@ -293,7 +298,8 @@ class ControllerNode(LifecycleNode):
         if not ours:
             return
         old_goal = goal_from_values(self.values)
-        self.values = {**self.values, **{p.name: p.value for p in ours}}
+        old_values, self.values = self.values, {**self.values, **{p.name: p.value for p in ours}}
+        self._announce_changes(old_values)
         goal = goal_from_values(self.values)
         changed = (goal is None) != (old_goal is None) or (goal is not None and not np.array_equal(goal, old_goal))
         yaw, self._goal_yaw = self._goal_yaw, None
@@ -306,6 +312,30 @@ class ControllerNode(LifecycleNode):
             self._publish_goal_status()
         self._config_dirty = True
 
+    def _announce_changes(self, old: dict) -> None:
+        """Every live change in the log; a safety setting's as a warning, and a check it turns off
+        or weakens as an error, so nothing on a running vehicle changes unseen."""
+        def plain(v):  # ROS arrays arrive as array.array, defaults are lists
+            return tuple(v) if isinstance(v, (list, tuple)) or type(v).__name__ == "array" else v
+
+        changed = {k: (plain(old[k]), plain(v)) for k, v in self.values.items()
+                   if plain(old.get(k)) != plain(v) and k not in ("goal_x", "goal_y", "goal_enabled")}  # _on_goal logs
+        safety = {k: ov for k, ov in changed.items() if is_safety_parameter(k)}
+        if not changed:
+            return
+        text = ", ".join(f"{k} {o!r} -> {n!r}" for k, (o, n) in changed.items())
+        if safety:
+            self.get_logger().warning(f"safety parameter(s) changed while {self._state_label()}: {text}")
+        else:
+            self.get_logger().info(f"parameter(s) changed: {text}")
+        before = set(safety_notes(old))
+        for note in safety_notes(self.values):
+            if note not in before:
+                self.get_logger().error(note)
+        if any(k.startswith("vehicle.") for k in safety) and self.navigator is not None:
+            vehicle = settings_from_values(self.values).vehicle  # RViz shows the footprint checked
+            self.footprint_pub.publish(footprint_msg(vehicle, self.values["base_frame"]))
+
     # -- inputs -----------------------------------------------------------------------------------
     def _on_scan(self, msg: LaserScan) -> None:
         if self.navigator is None:
@@ -313,7 +343,7 @@ class ControllerNode(LifecycleNode):
         mount, changed = self.tf.scan_mount(msg.header.frame_id, self.navigator.settings.navigator.lidar_mount)
         if changed:
             self.navigator.map.clear()  # what was fused with the previous mount is void
-        scan = replace(cv.scan_of_msg(msg), mount=mount)
+        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"]), mount=mount)
         self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), scan)  # checked at the cycle
 
     def _on_odom(self, msg: Odometry) -> None:
@@ -322,7 +352,19 @@ class ControllerNode(LifecycleNode):
         problem = cv.quaternion_problem(msg.pose.pose.orientation)
         if problem is not None:
             self._warn(f"odom: {problem}")
-        reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), cv.pose_of_odom(msg), msg.header.frame_id)
+        pose = cv.pose_of_odom(msg)
+        child, base = msg.child_frame_id.lstrip("/"), self.values["base_frame"]
+        if child and child != base and np.isfinite(pose).all():
+            # the pose of another frame of the vehicle: the footprint and the LiDAR are placed
+            # from base_frame's, so it is moved there through TF, or refused (never used as is)
+            pose, why = self.tf.base_pose_of(child, pose)
+            if pose is None:
+                reason = self.navigator.gate.refuse_odom(
+                    f"odom refused: child_frame_id {child!r} is not base_frame {base!r} and TF does not give "
+                    f"{base!r} -> {child!r} ({why}); set base_frame or publish the transform")
+                self._warn(f"{reason} ({self.navigator.odom_refused} refused)")
+                return
+        reason = self.navigator.on_odom(cv.stamp_ns(msg.header.stamp), pose, msg.header.frame_id)
         if reason is not None:
             self._warn(f"{reason} ({self.navigator.odom_refused} refused)")
         else:
@@ -371,6 +413,11 @@ class ControllerNode(LifecycleNode):
             self.get_logger().error(f"E-STOP: {self.estop.describe()}; zero commands until released")
         elif changed:
             self.get_logger().warning(f"e-stop released: {self.estop.describe()}")
+        if source == "topic" and not stop and self._estop_sub.get_publisher_count() > 1:
+            # a Bool carries no sender (nor does rclpy's MessageInfo): any publisher's false
+            # releases the stop another one holds, e.g. a dashboard's heartbeat a remote's stop
+            self._warn(f"e_stop has {self._estop_sub.get_publisher_count()} publishers: a false from any of them "
+                       f"releases a stop another holds; give each button its own node or use ~/enable", every=10.0)
         return changed
 
     def _on_enable(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:

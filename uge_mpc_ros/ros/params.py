@@ -15,6 +15,7 @@ through, and the node returns that text as the reason.
 
 from __future__ import annotations
 
+import math
 from dataclasses import MISSING, Field, dataclass, field, fields
 from functools import lru_cache
 from typing import Any, Iterator, Mapping, get_type_hints
@@ -56,6 +57,9 @@ class NodeParams:
         "threads of the compiled kernels (default: the cores available to the process; capped at those); plans "
         "are identical for any value; applied at configure", range=(1, 1024), read_only=True,
         doc_default="the cores available"))
+    scan_deskew: bool = field(default=True, metadata=param(
+        "fuse each part of a scan from the pose at its time (LaserScan.time_increment; the stamp is the first "
+        "beam's); false: from the pose at the stamp (a driver whose time_increment is wrong)"))
     base_frame: str = field(default="base_link", metadata=param(
         "frame of the odometry pose (rear axle): the LiDAR mount is looked up in TF as base_frame -> scan frame",
         read_only=True))
@@ -287,6 +291,56 @@ def goal_from_values(values: Mapping[str, Any]) -> np.ndarray | None:
     if not np.isfinite(goal).all():
         raise ValueError(f"goal ({v['goal_x']}, {v['goal_y']}) must be finite")
     return goal
+
+
+# A cycle may start up to half a period late on a loaded machine (its timer does not queue):
+# a watchdog shorter than this would zero the command between ordinary cycles.
+WATCHDOG_PERIODS = 1.5
+
+
+# The local map is rebuilt into a costmap every cycle: 1000 x 1000 cells took ~0.33 s per cycle on
+# the shared development machine; 20,000 x 20,000 (size 200 m at 0.01 m) would be 1.6 GB per layer.
+MAX_MAP_CELLS_PER_SIDE = 2000
+
+
+def check_node_values(values: Mapping[str, Any]) -> None:
+    """ValueError for node parameters that are invalid only together (with each other or with
+    the navigator's)."""
+    v = {**default_values(), **values}
+    cells = math.ceil(float(v["local_map.size"]) / float(v["local_map.resolution"]))
+    if cells > MAX_MAP_CELLS_PER_SIDE:
+        raise ValueError(f"local_map.size={v['local_map.size']:g} m at local_map.resolution={v['local_map.resolution']:g} m "
+                         f"is {cells} x {cells} cells, more than {MAX_MAP_CELLS_PER_SIDE} per side (memory and "
+                         f"cycle time): use a coarser resolution or a smaller window")
+    period = 1.0 / float(v["control_rate"])
+    if float(v["watchdog_timeout"]) < WATCHDOG_PERIODS * period - 1e-9:
+        raise ValueError(f"watchdog_timeout={v['watchdog_timeout']:g} s is shorter than {WATCHDOG_PERIODS:g} control "
+                         f"periods ({WATCHDOG_PERIODS * period:.3f} s at control_rate={v['control_rate']:g} Hz): the "
+                         f"watchdog would zero the command between ordinary cycles")
+
+
+def safety_notes(values: Mapping[str, Any]) -> list[str]:
+    """Settings that are valid but leave a safety check off or weaker than it looks."""
+    v = {**default_values(), **values}
+    notes = []
+    if float(v["safety_time"]) <= 0.0:
+        notes.append("collision monitor is OFF (safety_time 0): commands are not checked against the map")
+    elif float(v["watchdog_timeout"]) > float(v["safety_time"]) + 1e-9:
+        notes.append(f"watchdog_timeout {v['watchdog_timeout']:g} s is longer than safety_time {v['safety_time']:g} s: "
+                     f"a command held through a stalled cycle outlives its collision check")
+    if not v["vehicle.actuator_limits"]:
+        notes.append("vehicle.actuator_limits is false: plans and commands ignore the actuator's rate limits")
+    return notes
+
+
+# The parameters an operator must hear about when they change on a running vehicle.
+SAFETY_PREFIXES = ("vehicle.", "local_map.")
+SAFETY_NAMES = frozenset({"safety_time", "stale_timeout", "watchdog_timeout", "control_rate", "goal_approach",
+                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down", "scan_deskew"})
+
+
+def is_safety_parameter(name: str) -> bool:
+    return name in SAFETY_NAMES or name.startswith(SAFETY_PREFIXES)
 
 
 def parse_assignment(text: str) -> tuple[str, Value]:

@@ -19,6 +19,7 @@ import math
 import re
 import time
 
+import numpy as np
 from geometry_msgs.msg import TransformStamped
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
@@ -52,8 +53,7 @@ class TfListener:
         self.refused = 0  # transforms refused (invalid, loop, re-parented)
         self._warned: dict[str, float] = {}
         self._mounts: dict[str, tuple[int, PlanarMount | None, str]] = {}  # frame -> (tree version, mount, note)
-        self._last_note: str | None = None
-        self._last_mount: PlanarMount | None = None
+        self._last: dict[str, tuple[PlanarMount | None, str]] = {}  # frame -> (mount in effect, note logged)
         node.create_subscription(TFMessage, "/tf", lambda m: self._on_tf(m, False), TF_QOS)
         node.create_subscription(TFMessage, "/tf_static", lambda m: self._on_tf(m, True), TF_STATIC_QOS)
 
@@ -79,14 +79,16 @@ class TfListener:
             self._mounts[laser_frame] = cached
         _, mount, note = cached
         effective = mount if mount is not None else fallback
-        changed = self._last_note is not None and effective != self._last_mount
-        self._last_mount = effective
-        if note != self._last_note:
+        # per frame: two LiDARs on one topic (front and rear) alternate frames, and each keeps
+        # its own mount; only a change of one sensor's mount voids what it fused
+        seen = self._last.get(laser_frame)
+        changed = seen is not None and effective != seen[0]
+        if seen is None or note != seen[1]:
             if mount is not None:  # two call sites: rclpy refuses a severity change at one
                 self.node.get_logger().info(note)
             else:
                 self.node.get_logger().warning(note)
-            self._last_note = note
+        self._last[laser_frame] = (effective, note)
         return mount, changed
 
     def _resolve(self, laser_frame: str) -> tuple[PlanarMount | None, str]:
@@ -98,6 +100,20 @@ class TfListener:
             return None, (f"LiDAR mount {self.base_frame!r} -> {laser_frame!r} not from TF ({exc}): "
                           f"using the lidar_* parameters")
         return mount, f"LiDAR mount from TF {self.base_frame!r} -> {laser_frame!r}: {mount.describe()}"
+
+    def base_pose_of(self, child_frame: str, pose: np.ndarray) -> tuple[np.ndarray | None, str]:
+        """The base frame's planar pose from the pose of ``child_frame`` (an odometry whose
+        child_frame_id is another frame of the vehicle), through the latest base <-> child
+        transform; (None, why) when TF cannot give it."""
+        try:
+            offset = planar_mount(self.tree.lookup(child_frame, self.base_frame))  # base in child
+        except FrameError as exc:
+            return None, str(exc)
+        if offset.mirrored:
+            return None, f"{child_frame!r} is upside down relative to {self.base_frame!r}"
+        x, y, th = (float(v) for v in pose)
+        c, s = math.cos(th), math.sin(th)
+        return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""
 
     def goal_in(self, target_frame: str, frame_id: str, x: float, y: float) -> tuple[float, float] | None:
         """(x, y) given in ``frame_id`` expressed in ``target_frame`` (the odometry frame), with
