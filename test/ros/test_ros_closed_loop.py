@@ -81,14 +81,19 @@ def test_the_node_keeps_up_with_its_inputs(run):
     odom_ns = sorted(m.log_ns for m in read_messages(run.bag, ["/odom"]))
     gaps = [(a, b) for a, b in zip(odom_ns, odom_ns[1:]) if b - a > 0.25e9]
 
-    def machine_stalled(t: int) -> bool:
-        return any(a <= t + 0.2e9 and b >= t - 1e9 for a, b in gaps)
+    def machine_stalled(t: int, since: float = 1e9) -> bool:
+        return any(a <= t + 0.2e9 and b >= t - since for a, b in gaps)
 
     driving_on = next(k for k, c in enumerate(run.cycles) if c["status"] == "driving")
     lapses = [(k, c["status"], c["stamp_ns"]) for k, c in enumerate(run.cycles[driving_on:], driving_on)
               if c["status"] in ("stale_odom", "stale_scan", "waiting", "error")]
     lapses += [(k, "watchdog stop", b["stamp_ns"]) for k, (a, b) in enumerate(zip(run.cycles, run.cycles[1:]), 1)
                if b["watchdog_stops"] > a["watchdog_stops"]]
+    # Stops counted in the first record this process received (discovery can take seconds) fired
+    # at some time before it: judged against any machine-wide stall from the start of the bag on.
+    early = run.cycles[0]["watchdog_stops"] > 0
+    if early:
+        lapses.insert(0, (0, "watchdog stop before the first record", run.cycles[0]["stamp_ns"]))
     driving = [c for c in run.cycles if c["status"] == "driving"]
     overran = sum(c["compute_ms"] > 100.0 for c in driving)
     figures = (f"{overran} of {len(driving)} driving cycles over 100 ms, {len(gaps)} gaps over 0.25 s in the "
@@ -96,7 +101,12 @@ def test_the_node_keeps_up_with_its_inputs(run):
                f"{[(k, what, machine_stalled(t)) for k, what, t in lapses]}")
     if lapses and overran > OVERLOADED * len(driving):
         pytest.skip(f"machine overloaded: {figures}")
-    unexcused = [(k, what) for k, what, t in lapses if not (what != "error" and machine_stalled(t))]
+    def excused(k: int, what: str, t: int) -> bool:
+        if what == "error":
+            return False
+        return machine_stalled(t, since=math.inf) if (early and k == 0 and what.endswith("first record")) else machine_stalled(t)
+
+    unexcused = [(k, what) for k, what, t in lapses if not excused(k, what, t)]
     assert not unexcused, f"{figures}\n{_evidence(run)}"
     if lapses:
         pytest.skip(f"every lapse during a machine-wide stall: {figures}")
