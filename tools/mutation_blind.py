@@ -20,6 +20,8 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
         # the reserve against the suite without the tests written after the list was seen
     .venv/bin/python tools/mutation_blind.py --list blind2 ...   # the second blind list
         # (tools/mutants_blind2.py), results in docs/results/mutation_blind2.json
+    .venv/bin/python tools/mutation_blind.py --list blind3 ...   # the third blind list
+        # (tools/mutants_blind3.py), results in docs/results/mutation_blind3.json
 """
 
 from __future__ import annotations
@@ -44,7 +46,8 @@ from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
 
 OUT = ROOT / "docs" / "results" / "mutation_blind.json"
 # --list: which mutant list (module in tools/) and where its results go.
-LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json")}
+LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json"),
+         "blind3": ("mutants_blind3", "mutation_blind3.json")}
 LIST_NAME = "blind"
 
 
@@ -268,8 +271,9 @@ def save(data: dict, record: dict) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--list", choices=sorted(LISTS), default="blind",
-                        help="mutant list: 'blind' (tools/mutants_blind.py, the default) or 'blind2' "
-                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json)")
+                        help="mutant list: 'blind' (tools/mutants_blind.py, the default), 'blind2' "
+                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json) or 'blind3' "
+                             "(tools/mutants_blind3.py -> docs/results/mutation_blind3.json)")
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
     parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
     parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
