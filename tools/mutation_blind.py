@@ -27,7 +27,9 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
 from __future__ import annotations
 
 import argparse
+import contextlib
 import datetime as _dt
+import fcntl
 import json
 import os
 import re
@@ -247,9 +249,23 @@ def save_after(data: dict, record: dict, tests: list[str]) -> None:
         OUT.write_text(json.dumps(data, indent=1) + "\n")
 
 
+@contextlib.contextmanager
+def _file_lock():
+    """An exclusive lock beside the json, so that two runner processes never interleave a write."""
+    with open(Path(tempfile.gettempdir()) / f"{OUT.name}.lock", "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def save(data: dict, record: dict) -> None:
-    with _lock:
-        rows = [r for r in data["mutants"] if r["id"] != record["id"]]
+    with _lock, _file_lock():
+        # Rows another process (a --baseline run beside the mutants) wrote since we loaded are kept.
+        on_disk = {r["id"]: r for r in load()["mutants"]} if OUT.is_file() else {}
+        mine = {r["id"]: r for r in data["mutants"]}
+        rows = [r for i, r in {**mine, **on_disk}.items() if i != record["id"]]  # the file is never older
         rows.append(record)
         order = {m.id: k for k, m in enumerate(MUTANTS)}
         rows.sort(key=lambda r: order.get(r["id"], -1))
