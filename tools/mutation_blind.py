@@ -242,7 +242,8 @@ def totals(data: dict) -> dict:
 
 def save_after(data: dict, record: dict, tests: list[str]) -> None:
     """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
-    with _lock:
+    with _lock, _file_lock():
+        data.update({k: v for k, v in load().items() if k != "after"})  # rows another process wrote since
         after = data.setdefault("after", {})
         after["tests"] = tests
         after.setdefault("mutants", {})[record["id"]] = {k: record.get(k) for k in ("status", "first_failure", "non_dds_s")}
@@ -263,7 +264,10 @@ def _file_lock():
 def save(data: dict, record: dict) -> None:
     with _lock, _file_lock():
         # Rows another process (a --baseline run beside the mutants) wrote since we loaded are kept.
-        on_disk = {r["id"]: r for r in load()["mutants"]} if OUT.is_file() else {}
+        disk = load()
+        for key, value in disk.items():  # e.g. "after", written by a --tests run
+            data.setdefault(key, value)
+        on_disk = {r["id"]: r for r in disk["mutants"]}
         mine = {r["id"]: r for r in data["mutants"]}
         rows = [r for i, r in {**mine, **on_disk}.items() if i != record["id"]]  # the file is never older
         rows.append(record)
