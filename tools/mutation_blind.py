@@ -20,12 +20,16 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
         # the reserve against the suite without the tests written after the list was seen
     .venv/bin/python tools/mutation_blind.py --list blind2 ...   # the second blind list
         # (tools/mutants_blind2.py), results in docs/results/mutation_blind2.json
+    .venv/bin/python tools/mutation_blind.py --list blind3 ...   # the third blind list
+        # (tools/mutants_blind3.py), results in docs/results/mutation_blind3.json
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import datetime as _dt
+import fcntl
 import json
 import os
 import re
@@ -44,7 +48,8 @@ from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
 
 OUT = ROOT / "docs" / "results" / "mutation_blind.json"
 # --list: which mutant list (module in tools/) and where its results go.
-LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json")}
+LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json"),
+         "blind3": ("mutants_blind3", "mutation_blind3.json")}
 LIST_NAME = "blind"
 
 
@@ -237,16 +242,34 @@ def totals(data: dict) -> dict:
 
 def save_after(data: dict, record: dict, tests: list[str]) -> None:
     """--tests: the mutant against the named tests only, kept apart from the whole-suite result."""
-    with _lock:
+    with _lock, _file_lock():
+        data.update({k: v for k, v in load().items() if k != "after"})  # rows another process wrote since
         after = data.setdefault("after", {})
         after["tests"] = tests
         after.setdefault("mutants", {})[record["id"]] = {k: record.get(k) for k in ("status", "first_failure", "non_dds_s")}
         OUT.write_text(json.dumps(data, indent=1) + "\n")
 
 
+@contextlib.contextmanager
+def _file_lock():
+    """An exclusive lock beside the json, so that two runner processes never interleave a write."""
+    with open(Path(tempfile.gettempdir()) / f"{OUT.name}.lock", "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def save(data: dict, record: dict) -> None:
-    with _lock:
-        rows = [r for r in data["mutants"] if r["id"] != record["id"]]
+    with _lock, _file_lock():
+        # Rows another process (a --baseline run beside the mutants) wrote since we loaded are kept.
+        disk = load()
+        for key, value in disk.items():  # e.g. "after", written by a --tests run
+            data.setdefault(key, value)
+        on_disk = {r["id"]: r for r in disk["mutants"]}
+        mine = {r["id"]: r for r in data["mutants"]}
+        rows = [r for i, r in {**mine, **on_disk}.items() if i != record["id"]]  # the file is never older
         rows.append(record)
         order = {m.id: k for k, m in enumerate(MUTANTS)}
         rows.sort(key=lambda r: order.get(r["id"], -1))
@@ -268,8 +291,9 @@ def save(data: dict, record: dict) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--list", choices=sorted(LISTS), default="blind",
-                        help="mutant list: 'blind' (tools/mutants_blind.py, the default) or 'blind2' "
-                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json)")
+                        help="mutant list: 'blind' (tools/mutants_blind.py, the default), 'blind2' "
+                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json) or 'blind3' "
+                             "(tools/mutants_blind3.py -> docs/results/mutation_blind3.json)")
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
     parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
     parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
