@@ -256,3 +256,30 @@ def test_the_replay_report_keeps_the_most_frequent_refusals() -> None:
     counts = _fault_counts(cycles)
     assert list(counts) == [f"fault {k}" for k in range(6, 0, -1)]
     assert counts["fault 6"] == 7 and "fault 0" not in counts
+
+
+# -- run by the lead after the helper's deadline (the list's remaining mutants) -----------------
+@pytest.mark.parametrize("method", ["mppi", "log_mppi", "mog_mppi", "svmpc", "uge"])
+@pytest.mark.parametrize("bad", [[float("nan"), 0.0], [1.0, float("inf")]])
+def test_a_non_finite_command_in_effect_is_refused_and_the_old_one_kept(method: str, bad: list) -> None:
+    """b3_base_command_nan_accepted: every feasible sequence starts from the command in effect, so
+    a NaN or infinite one would make every later plan NaN; it is refused with the reason and the
+    command set before stays in force."""
+    controller = make_controller(method, VehicleConfig(), seed=0, horizon=20)
+    controller.set_command_in_effect(np.array([1.0, 0.1]))
+    with pytest.raises(ValueError, match="finite"):
+        controller.set_command_in_effect(np.array(bad))
+    assert controller.command_in_effect.tolist() == [1.0, 0.1]
+
+
+def test_the_euclidean_ablation_scores_a_candidate_only_against_the_other_particles() -> None:
+    """b3_uge_euclid_unmasked: two particles, at (0, 0) and (10, 0); particle 1's candidates at
+    (1, 0) and (10, 3). Against particle 0 only (its own particle masked) they score 1 and
+    sqrt(109), by hand; counting the own particle too would give 10 and 3 + sqrt(109)."""
+    from uge_mpc_ros.controllers.uge import _other_particles, euclidean_score
+
+    means = np.array([[[0.0, 0.0, 0.0]], [[10.0, 0.0, 0.0]]])  # (N=2, T+1=1, 3)
+    c_means = np.array([[[[1.0, 0.0, 0.0]], [[10.0, 3.0, 0.0]]]])  # (N-1=1, M=2, T+1=1, 3)
+    scores = euclidean_score(c_means, means, _other_particles(2))
+    assert scores.shape == (1, 2)
+    assert scores[0].tolist() == pytest.approx([1.0, np.sqrt(109.0)], abs=1e-12)
