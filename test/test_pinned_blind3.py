@@ -283,3 +283,65 @@ def test_the_euclidean_ablation_scores_a_candidate_only_against_the_other_partic
     scores = euclidean_score(c_means, means, _other_particles(2))
     assert scores.shape == (1, 2)
     assert scores[0].tolist() == pytest.approx([1.0, np.sqrt(109.0)], abs=1e-12)
+
+
+def test_with_the_nominal_cost_known_every_sample_keeps_its_perturbation(open_costmap) -> None:
+    """b3_base_nominal_zeroed_twice: UGE's final update passes the nominal's cost, so the mean joins
+    the average as an extra entry and all ``num_samples`` rolled samples are perturbed; zeroing
+    sample 0 as well would count the mean twice and lose a sample. Oracle: sample 0's rollout is
+    the feasible rollout of mean + the given noise[0], and the caller's noise is left as given."""
+    from uge_mpc_ros.controllers.base import mppi_update
+
+    controller = make_controller("mppi", VehicleConfig(), seed=1, horizon=20, include_nominal=True)
+    controller.set_command_in_effect(np.array([1.0, 0.0]))
+    mean = np.tile([1.0, 0.0], (20, 1))
+    noise = np.random.default_rng(7).normal(0.0, [0.5, 0.2], (8, 20, 2))
+    given = noise.copy()
+    out = mppi_update(controller, np.zeros(3), mean, open_costmap, np.array([6.0, 0.0]), 8, noise=noise,
+                      nominal_cost=123.0)
+    assert np.array_equal(noise, given)
+    _, expected = controller.feasible_rollout(np.zeros(3), mean + given[:1])
+    assert np.allclose(out["states"][0], expected[0], atol=1e-12)
+    assert len(out["costs"]) == 9 and out["costs"][0] == 123.0
+
+
+def test_the_goal_seed_block_is_the_three_by_three_cells_round_the_goal() -> None:
+    """b3_ctg_seed_rows: the geodesic search starts from the goal's cell and its 8 neighbours, each
+    at its straight-line distance from the goal (hand-computed on a 1 m grid)."""
+    from uge_mpc_ros.cost_to_go import OK, seeds
+
+    walls = np.zeros((10, 10), dtype=bool)
+    cells, dist, status = seeds(walls, 1.0, np.zeros(2), np.array([4.5, 4.5]))  # the centre of cell (4, 4)
+    assert status == OK
+    expected = {r * 10 + c: float(np.hypot(r - 4, c - 4)) for r in (3, 4, 5) for c in (3, 4, 5)}
+    assert dict(zip(cells.tolist(), dist.tolist())) == pytest.approx(expected)
+
+
+def test_point_cost_reads_the_top_row_and_right_column_of_the_grid() -> None:
+    """b3_cm_point_cost_last_row: the grid's last row and column are inside the map: an occupied
+    cell there reads 1.0 and a free one 0.0, not the outside cost (0.5 here)."""
+    from uge_mpc_ros.costmap import CircleFootprint, Costmap
+
+    occupied = np.zeros((4, 5), dtype=bool)
+    occupied[3, 1] = True  # top row
+    occupied[1, 4] = True  # right column
+    grid = Costmap(occupied, 1.0, (0.0, 0.0), CircleFootprint.covering(VehicleConfig()), outside_cost=0.5)
+    xs = np.array([1.5, 2.5, 4.5, 4.5, 5.5])
+    ys = np.array([3.5, 3.5, 1.5, 0.5, 1.5])
+    assert grid.point_cost(xs, ys).tolist() == [1.0, 0.0, 1.0, 0.0, 0.5]
+
+
+def test_the_replay_report_counts_the_cycles_whose_command_is_identical() -> None:
+    """b3_replay_identical_axis: of four compared cycles, one differs in speed and one in
+    steering: two are identical (counted per cycle, over both components)."""
+    from pathlib import Path
+
+    from uge_mpc_ros.ros.replay import ReplayCycle, ReplayResult
+
+    def cycle(command, recorded) -> ReplayCycle:
+        return ReplayCycle(0, "driving", np.array(command), np.array(recorded), 0.01, False, 1.0, 512, 1.0, 5.0)
+
+    cycles = [cycle([1.0, 0.1], [1.0, 0.1]), cycle([1.0, 0.1], [1.2, 0.1]), cycle([1.0, 0.1], [1.0, 0.3]),
+              cycle([0.5, 0.0], [0.5, 0.0])]
+    result = ReplayResult(Path("bag"), "recorded cycles", "uge", cycles, np.zeros((1, 3)), None, [], 0.1)
+    assert result.summary()["identical_commands"] == 2
