@@ -341,3 +341,17 @@ def test_odometry_delivered_late_after_a_stalled_cycle_is_taken_in_order():
     nav.on_odom(1200 * MS, np.array([1.2, 0.0, 0.0]))
     nav.on_scan(1200 * MS, scan())
     assert nav.cycle(1210 * MS).status == DRIVING and nav.tracks_restarted == 1
+
+
+def test_a_feasible_plan_restarts_the_no_solution_clock(monkeypatch):
+    """b3_nav_recovery_not_solved (tools/mutants_blind3.py): 0.8 s of no_solution, one feasible
+    cycle, then 0.7 s of no_solution again: neither spell lasts recovery_after (1.0 s), so no
+    recovery starts; a clock kept from the first spell would recover at 1.1 s."""
+    nav = stuck_nav(monkeypatch, v_min=-1.0, allow_reverse=True)
+    stuck = nav._no_solution
+    assert {c.status for c in run(nav, 100, 900)} == {NO_SOLUTION}
+    monkeypatch.setattr(nav, "_no_solution", lambda plan, costmap: None)
+    assert run(nav, 900, 1000)[-1].status == DRIVING
+    monkeypatch.setattr(nav, "_no_solution", stuck)
+    assert [c.status for c in run(nav, 1000, 1700)] == [NO_SOLUTION] * 7
+    assert RECOVERING in [c.status for c in run(nav, 1700, 2200)]  # 1.0 s after the feasible cycle

@@ -345,3 +345,21 @@ def test_the_replay_report_counts_the_cycles_whose_command_is_identical() -> Non
               cycle([0.5, 0.0], [0.5, 0.0])]
     result = ReplayResult(Path("bag"), "recorded cycles", "uge", cycles, np.zeros((1, 3)), None, [], 0.1)
     assert result.summary()["identical_commands"] == 2
+
+
+def test_wall_cells_of_the_geodesic_field_count_as_reached_when_their_free_neighbour_is() -> None:
+    """b3_ctg_wall_reached_kept: a wall cell takes its nearest free cell's value and its reached
+    flag, so a start in contact with an obstacle (a colliding rollout's states) is not taken for
+    "goal unreachable" (the straight-line fallback). One block on an otherwise free 4 x 4 m map:
+    every free cell is reached, so every cell, walls included, must be."""
+    from uge_mpc_ros.costmap import CircleFootprint, Costmap
+    from uge_mpc_ros.cost_to_go import OK, collision_walls, compute
+
+    occupied = np.zeros((40, 40), dtype=bool)
+    occupied[15:25, 18:22] = True
+    grid = Costmap(occupied, 0.1, (0.0, 0.0), CircleFootprint.covering(VehicleConfig()), outside_cost=0.0)
+    walls = collision_walls(grid)
+    assert walls.any() and (~walls).any()
+    field = compute(grid, np.array([3.5, 2.0]))
+    assert field.status == OK
+    assert field.reached.all()
