@@ -363,3 +363,19 @@ def test_wall_cells_of_the_geodesic_field_count_as_reached_when_their_free_neigh
     field = compute(grid, np.array([3.5, 2.0]))
     assert field.status == OK
     assert field.reached.all()
+
+
+def test_a_goal_moved_only_in_y_gets_its_own_geodesic_field() -> None:
+    """b3_ctg_cache_key_y: the field is cached per goal; a goal moved 1 m in y alone must not reuse
+    the old goal's field (its value at the new goal's cell is ~0, at the old one's ~1 m)."""
+    from uge_mpc_ros.costmap import CircleFootprint, Costmap
+    from uge_mpc_ros.cost_to_go import goal_field
+
+    grid = Costmap(np.zeros((40, 40), dtype=bool), 0.1, (0.0, 0.0), CircleFootprint.covering(VehicleConfig()),
+                   outside_cost=0.0)
+    first = goal_field(grid, np.array([3.05, 2.05]))
+    second = goal_field(grid, np.array([3.05, 1.05]))
+    assert second.goal.tolist() == [3.05, 1.05]
+    assert second.values[10, 30] == pytest.approx(0.0, abs=1e-9)  # the new goal's cell (row 10, col 30)
+    assert second.values[20, 30] == pytest.approx(1.0, abs=0.05)
+    assert first.values[20, 30] == pytest.approx(0.0, abs=1e-9)
