@@ -14,8 +14,7 @@ import numpy as np
 import pytest
 
 from uge_mpc_ros.command_stage import CommandStage
-from uge_mpc_ros.controllers import Controller, MppiConfig, make_config
-from uge_mpc_ros.cost import CostResult
+from uge_mpc_ros.controllers import MppiConfig, make_config
 from uge_mpc_ros.costmap import CircleFootprint, Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.geometry import segment_point_distance
@@ -23,6 +22,8 @@ from uge_mpc_ros.lidar import LidarConfig, simulate_scan
 from uge_mpc_ros.navigator import Navigator, NavigatorConfig, NavigatorSettings, Scan
 from uge_mpc_ros.plant import ActuatorPlant, PlantConfig
 from uge_mpc_ros.world import World, resolve_world_path
+
+from constant_controller import ConstantCommand
 
 VEHICLE = VehicleConfig()  # 4 m/s, max_decel 4 m/s^2, emergency_decel 8 m/s^2
 PERIOD, DT, SAFETY = 0.1, 0.05, 0.3  # the vehicle params file's rate, model step and safety_time
@@ -67,21 +68,11 @@ def test_the_truck_stops_inside_the_stopping_path_the_monitor_approved(speed, de
     assert plant.state[0] <= approved_end, (plant.state[0], approved_end)
 
 
-class Blind(Controller):
+class Blind(ConstantCommand):
     """Always the same command, blind to the map: only the monitor stands between it and a wall."""
 
     name = "blind"
-    config_type = MppiConfig
     command = (4.0, 0.0)
-
-    def _iterate(self, state, costmap, goal):
-        self.nominal = np.tile(self.command, (self.config.horizon, 1))
-        return {}
-
-    def evaluate(self, states, controls, costmap, goal, *, breakdown=False):
-        none = np.zeros(states.shape[0], dtype=bool)
-        return CostResult(np.zeros(states.shape[0]), none, none, np.full(states.shape[0], states.shape[1] - 1),
-                          np.zeros(states.shape[0]))
 
 
 def drive_like_the_demo(world: World, start, command, phase_ms: int, delay_ms: int, seconds: float = 6.0):

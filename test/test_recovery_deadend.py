@@ -22,8 +22,7 @@ import yaml
 
 from uge_mpc_ros.command_stage import CommandStage
 from uge_mpc_ros.commands.tune import flatten
-from uge_mpc_ros.controllers import Controller, MppiConfig, make_config
-from uge_mpc_ros.cost import CostResult
+from uge_mpc_ros.controllers import MppiConfig, make_config
 from uge_mpc_ros.costmap import CircleFootprint, Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.navigator import (DRIVING, RECOVERING, STUCK, Navigator, NavigatorConfig, NavigatorSettings,
@@ -32,6 +31,8 @@ from uge_mpc_ros.recovery import Recovery, RecoveryConfig, leaves_contact, rever
 from uge_mpc_ros.ros.params import settings_from_values
 from uge_mpc_ros.sim.closed_loop import SimConfig, plant_vehicle, simulate
 from uge_mpc_ros.world import World, resolve_world_path
+
+from constant_controller import ConstantCommand
 
 ROOT = Path(__file__).resolve().parents[1]
 VEHICLE = VehicleConfig()  # forward-only: allow_reverse false, as in the vehicle file
@@ -114,21 +115,11 @@ def test_the_monitor_checks_a_recovery_reverse_backwards():
 
 
 # -- the hold trigger in the navigator -------------------------------------------------------------
-class Scripted(Controller):
+class Scripted(ConstantCommand):
     """Always the same command and no cost: the navigator's decisions alone are under test."""
 
     name = "scripted"
-    config_type = MppiConfig
     command = (0.0, 0.0)
-
-    def _iterate(self, state, costmap, goal):
-        self.nominal = np.tile(self.command, (self.config.horizon, 1))
-        return {}
-
-    def evaluate(self, states, controls, costmap, goal, *, breakdown=False):
-        none = np.zeros(states.shape[0], dtype=bool)
-        return CostResult(np.zeros(states.shape[0]), none, none, np.full(states.shape[0], states.shape[1] - 1),
-                          np.zeros(states.shape[0]))
 
 
 def wall_scan(distance: float | None) -> Scan:
