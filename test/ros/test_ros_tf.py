@@ -47,8 +47,12 @@ def test_fake_lidar_publishes_its_frames_mount_and_clock(launch, client):
     assert all(s.header.frame_id == "laser" for s in got["scan"])
     (base,) = got["tf"][-1].transforms
     assert (base.header.frame_id, base.child_frame_id) == ("odom", "base_link")
-    odom = {cv.stamp_ns(o.header.stamp): cv.pose_of_odom(o) for o in got["odom"]}
     stamp = cv.stamp_ns(base.header.stamp)
+    # /tf and /odom are separate topics: the odometry of the newest transform's instant may still be
+    # on its way when the transform has arrived; wait for it (it never comes if the stamps differ).
+    client.spin_until(lambda: any(cv.stamp_ns(o.header.stamp) == stamp for o in got["odom"]), 10.0,
+                      "the odometry of the last transform's instant")
+    odom = {cv.stamp_ns(o.header.stamp): cv.pose_of_odom(o) for o in got["odom"]}
     assert stamp in odom  # published with the odometry of the same instant, the same pose
     assert base.transform.translation.x == pytest.approx(odom[stamp][0])
     assert cv.yaw_of(base.transform.rotation) == pytest.approx(odom[stamp][2])
