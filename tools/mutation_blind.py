@@ -22,6 +22,8 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
         # (tools/mutants_blind2.py), results in docs/results/mutation_blind2.json
     .venv/bin/python tools/mutation_blind.py --list blind3 ...   # the third blind list
         # (tools/mutants_blind3.py), results in docs/results/mutation_blind3.json
+    .venv/bin/python tools/mutation_blind.py --list blind4a ...  # the fourth round: core numerics
+    .venv/bin/python tools/mutation_blind.py --list blind4b ...  # the fourth round: navigator path
 """
 
 from __future__ import annotations
@@ -49,7 +51,10 @@ from mutants_blind import MUTANTS, RESERVE, Mutant  # noqa: E402
 OUT = ROOT / "docs" / "results" / "mutation_blind.json"
 # --list: which mutant list (module in tools/) and where its results go.
 LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_blind2", "mutation_blind2.json"),
-         "blind3": ("mutants_blind3", "mutation_blind3.json")}
+         "blind3": ("mutants_blind3", "mutation_blind3.json"),
+         # the fourth round, written blind by two people at once: core numerics (a), navigator path (b)
+         "blind4a": ("mutants_blind4a", "mutation_blind4a.json"),
+         "blind4b": ("mutants_blind4b", "mutation_blind4b.json")}
 LIST_NAME = "blind"
 
 
@@ -292,8 +297,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--list", choices=sorted(LISTS), default="blind",
                         help="mutant list: 'blind' (tools/mutants_blind.py, the default), 'blind2' "
-                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json) or 'blind3' "
-                             "(tools/mutants_blind3.py -> docs/results/mutation_blind3.json)")
+                             "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json), 'blind3', 'blind4a', "
+                             "'blind4b' (tools/mutants_NAME.py -> docs/results/mutation_NAME.json)")
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
     parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
     parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
