@@ -135,6 +135,23 @@ def planar_mount(transform: Transform, max_tilt: float = MAX_TILT) -> PlanarMoun
     return PlanarMount(float(transform.translation[0]), float(transform.translation[1]), yaw, mirrored=up < 0)
 
 
+def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,
+                      pose: np.ndarray) -> tuple[np.ndarray | None, str]:
+    """The planar pose of ``base_frame`` from the pose (x, y, yaw) of ``child_frame``, another
+    frame of the vehicle (an odometry whose child_frame_id is, e.g., base_footprint or the IMU),
+    through the tree's latest base <-> child transform; (None, why) when the tree cannot give
+    it. The node and the bag replay both convert through this, so replay matches the vehicle."""
+    try:
+        offset = planar_mount(tree.lookup(child_frame, base_frame))  # the base, seen from the child
+    except FrameError as exc:
+        return None, str(exc)
+    if offset.mirrored:
+        return None, f"{child_frame!r} is upside down relative to {base_frame!r}"
+    x, y, th = (float(v) for v in pose)
+    c, s = math.cos(th), math.sin(th)
+    return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""
+
+
 # -- the tree -------------------------------------------------------------------------------------
 @dataclass
 class _Edge:

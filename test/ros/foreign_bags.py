@@ -64,6 +64,10 @@ class Spec:
     stamp_origin_ns: int = T0_NS  # the stamps' clock at the start (sim time: near 0), log time is T0_NS
     compression: str | None = None  # ROS 1 chunk compression: "bz2" or "lz4"
     seed: int = 7
+    # the odometry reports the pose of another vehicle frame: (name, x, y, yaw) of that frame in
+    # base_frame, published on /tf_static as base_frame -> name unless odom_child_tf is False
+    odom_child: tuple[str, float, float, float] | None = None
+    odom_child_tf: bool = True
     extra: list = field(default_factory=list)  # (topic, msgtype, log_ns, message) written as well
 
     @property
@@ -214,14 +218,23 @@ def write_bag(path: Path, spec: Spec) -> Path:
     if spec.goal is not None:
         g = out.pose_stamped(stamp(0.0), spec.goal_frame, *spec.goal)
         events.append((logged(0.0), 1, spec.goal_topic, "geometry_msgs/msg/PoseStamped", g))
+    if spec.odom_child is not None and spec.odom_child_tf:
+        name, cx, cy, cyaw = spec.odom_child
+        t = out.transform(stamp(0.0), spec.base_frame, name, (cx, cy, 0.0), quaternion_of(yaw=cyaw))
+        events.append((logged(0.0) - lat, 0, "/tf_static", tf_type, out.tf(tf_type, [t])))
     amin, inc, _ = beam_angles(spec)
     n_odom = int(spec.duration * spec.odom_hz) + 1
     for k in range(n_odom):
         t = k / spec.odom_hz
         ns, pose = stamp(t), pose_at(spec, t)
         if spec.odom_topic is not None:
+            child, reported = spec.base_frame, pose
+            if spec.odom_child is not None:
+                child, cx, cy, cyaw = spec.odom_child
+                c, s = math.cos(pose[2]), math.sin(pose[2])
+                reported = np.array([pose[0] + c * cx - s * cy, pose[1] + s * cx + c * cy, pose[2] + cyaw])
             events.append((logged(t), 2, spec.odom_topic, "nav_msgs/msg/Odometry",
-                           out.odometry(ns, spec.odom_frame, spec.base_frame, pose, spec.speed)))
+                           out.odometry(ns, spec.odom_frame, child, reported, spec.speed)))
         if spec.odom_on_tf:
             tr = out.transform(stamp(t, odom_tf=True), spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
                                quaternion_of(yaw=float(pose[2])))

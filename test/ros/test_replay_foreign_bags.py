@@ -163,6 +163,34 @@ def test_odometry_from_tf_of_a_base_footprint_robot(tmp_path):
     assert _post_mapped(result)
 
 
+CENTRE = ("centre", 0.4, 0.05, -0.1)  # a made-up odometry point: ahead of base_link, left, turned
+
+
+def test_odometry_of_another_vehicle_frame_is_moved_to_the_base_frame_as_on_the_node(tmp_path):
+    """The odometry reports the pose of 'centre' (child_frame_id), which TF puts 0.4 m ahead of
+    base_link, 0.05 m left, turned by -0.1 rad: replay uses base_link's pose, as the node does
+    (controller_node._on_odom), not the centre's; the post is mapped where it stands."""
+    bag = _bag(tmp_path, fmt="mcap", odom_child=CENTRE)
+    data = load_bag(bag, Inputs(base_frame="base_link"))
+    assert data.base_frame == "base_link" and len(data.odom) == 61
+    for t, (ns, pose) in ((0.0, data.odom[0]), (1.5, data.odom[30]), (3.0, data.odom[60])):
+        assert np.allclose(pose, pose_at(Spec(), t), atol=1e-9), (t, pose)
+    assert any("moved to 'base_link' through TF" in n for n in data.notes), data.notes
+    result = replay_bag(bag, inputs=Inputs(base_frame="base_link"))
+    _sound(result)
+    assert _post_mapped(result)
+
+
+def test_odometry_of_another_frame_without_its_transform_is_refused_with_the_reason(tmp_path, capsys):
+    bag = _bag(tmp_path, fmt="mcap", odom_child=CENTRE, odom_child_tf=False, duration=1.0)
+    data = load_bag(bag, Inputs(base_frame="base_link"))
+    assert data.odom == []
+    assert any(n.startswith("21 odometry message(s) refused") and "'centre' is not base frame 'base_link'" in n
+               for n in data.notes), data.notes
+    code, _, err = _cli(capsys, bag, "--base-frame", "base_link")
+    _one_error_line(code, err, "replay needs odometry")
+
+
 def test_no_odometry_at_all_is_one_error(tmp_path, capsys):
     bag = _bag(tmp_path, fmt="mcap", odom_topic=None, duration=1.0)
     code, _, err = _cli(capsys, bag)

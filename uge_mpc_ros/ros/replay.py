@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from ..costmap import Costmap
-from ..frames import FrameError, PlanarMount, TransformTree, planar_mount
+from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, planar_mount
 from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, Scan
 from . import conversions as cv
@@ -203,6 +203,8 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
             _check_monotonic(m.topic, last, ns, m.log_ns - first_log)
         if m.topic == odom_topic:
             odom_msgs.append((ns, cv.pose_of_odom(m.msg), m.msg.header.frame_id, m.msg.child_frame_id))
+            # in the arrival order: a pose of another vehicle frame goes through the TF of its moment
+            events.append((m.log_ns, 1, "odom", (ns, odom_msgs[-1][1], m.msg.child_frame_id.lstrip("/"))))
         elif m.topic == scan_topic:
             events.append((m.log_ns, 1, "scan", (ns, cv.scan_of_msg(m.msg), m.msg.header.frame_id)))
         elif m.topic in ("/tf_static", "/tf"):
@@ -233,7 +235,6 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     own_base = data.configs[0][1].get("base_frame") if data.configs else None
     odom_child = next((c for *_, c in odom_msgs if c), None)
     if odom_topic is not None:
-        data.odom = [(ns, pose) for ns, pose, _, _ in odom_msgs]
         data.odom_source = odom_topic
         data.odom_frame = inputs.odom_frame or next((f.lstrip("/") for _, _, f, _ in odom_msgs if f), "odom")
         data.base_frame = inputs.base_frame or own_base or (odom_child or "base_link").lstrip("/")
@@ -310,8 +311,18 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     mounts: dict[tuple[str, int], tuple[PlanarMount | None, str | None]] = {}
     without, changes, previous = {}, 0, ...
     last_tf: dict[str, int] = {}
+    odom_refused: dict[str, int] = {}
     for log_ns, _, kind, payload in events:
-        if kind == "tf":
+        if kind == "odom":
+            ns, pose, child = payload
+            if child and child != data.base_frame and np.isfinite(pose).all():  # as the node's _on_odom
+                pose, why = base_pose_through(tree, child, data.base_frame, pose)
+                if pose is None:
+                    key = f"child_frame_id {child!r} is not base frame {data.base_frame!r} and TF does not give it ({why})"
+                    odom_refused[key] = odom_refused.get(key, 0) + 1
+                    continue
+            data.odom.append((ns, pose))
+        elif kind == "tf":
             put(payload, False)
             moved = [ns for _, child, _, _, ns in payload if child in links]
             if moved:
@@ -348,6 +359,12 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
             data.goals.append((log_ns - delay, np.asarray(goal, dtype=float)))
     for link, why in refused.items():
         data.notes.append(f"TF {link} refused: {why}")
+    for why, n in odom_refused.items():
+        data.notes.append(f"{n} odometry message(s) refused, as on the node: {why}")
+    converted = {p[2] for _, _, kind, p in events if kind == "odom" and p[2] and p[2] != data.base_frame}
+    if converted and data.odom:
+        data.notes.append(f"odometry of {', '.join(sorted(converted))} moved to {data.base_frame!r} through TF, "
+                          f"as on the node")
     for frame, why in without.items():
         data.notes.append(f"LiDAR mount {data.base_frame!r} -> {frame!r} not from TF ({why}): "
                           f"the lidar_* parameters are used (--set lidar_offset:=..., lidar_y, lidar_yaw, lidar_upside_down)")

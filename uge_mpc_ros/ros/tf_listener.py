@@ -24,7 +24,7 @@ from geometry_msgs.msg import TransformStamped
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
 
-from ..frames import FrameError, PlanarMount, TransformTree, planar_mount
+from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, planar_mount
 from .conversions import stamp_ns, to_stamp
 
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
@@ -105,15 +105,7 @@ class TfListener:
         """The base frame's planar pose from the pose of ``child_frame`` (an odometry whose
         child_frame_id is another frame of the vehicle), through the latest base <-> child
         transform; (None, why) when TF cannot give it."""
-        try:
-            offset = planar_mount(self.tree.lookup(child_frame, self.base_frame))  # base in child
-        except FrameError as exc:
-            return None, str(exc)
-        if offset.mirrored:
-            return None, f"{child_frame!r} is upside down relative to {self.base_frame!r}"
-        x, y, th = (float(v) for v in pose)
-        c, s = math.cos(th), math.sin(th)
-        return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""
+        return base_pose_through(self.tree, child_frame, self.base_frame, pose)
 
     def goal_in(self, target_frame: str, frame_id: str, x: float, y: float) -> tuple[float, float] | None:
         """(x, y) given in ``frame_id`` expressed in ``target_frame`` (the odometry frame), with
