@@ -15,7 +15,7 @@ import pytest
 
 from uge_mpc_ros.controllers import make_controller
 from uge_mpc_ros.cost import (
-    CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms, evaluate_terms,
+    BrakingTerm, CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms, evaluate_terms,
     trajectory_cost, trajectory_rules,
 )
 from uge_mpc_ros.costmap import CircleFootprint, Costmap, InflationConfig
@@ -83,6 +83,37 @@ def test_goal_distance_term_geodesic_goes_around_a_wall() -> None:
         assert around[0, k] > free[0, k] + 0.2
 
 
+def test_braking_term_marks_the_states_the_truck_could_not_stop_from_before_the_wall() -> None:
+    """A wall in column 30 (x in [3.0, 3.1)); decel 4 m/s^2. States at x = 1, 2, 2.5 reached at
+    2, 4 and 2 m/s stop 0.5, 2 and 0.5 m further on: at 1.5 (free), 4.0 (beyond the wall's
+    column: free, a point footprint), 3.0 (in the wall): only the third costs lambda_brake. The
+    state now (entry 0) costs nothing, whatever the speed."""
+    term = BrakingTerm(weight=7.0, decel=4.0)
+    controls = np.array([[[2.0, 0.0], [4.0, 0.0], [2.0, 0.0]]])
+    values = term.values(inputs(states_at(2.95, 1.0, 2.0, 2.5), strip(marked=(30,)), controls=controls))
+    np.testing.assert_array_equal(values, [[0.0, 0.0, 0.0, 7.0]])
+    # reversing at 2 m/s from x = 3.55 heading +x stops 0.5 m behind it, at 3.05: in the wall
+    back = term.values(inputs(states_at(3.55, 3.55), strip(marked=(30,)), controls=np.array([[[-2.0, 0.0]]])))
+    np.testing.assert_array_equal(back, [[0.0, 7.0]])
+    # along the heading: the same state turned to +y stops at (2.5, 0.5), outside the strip's wall
+    turned = states_at(2.95, 2.5)
+    turned[..., 2] = math.pi / 2
+    assert term.values(inputs(turned, strip(marked=(30,)), controls=np.array([[[2.0, 0.0]]])))[0, 1] == 0.0
+
+
+def test_braking_term_without_a_braking_limit_or_weight_adds_nothing() -> None:
+    controls = np.array([[[2.0, 0.0]]])
+    ideal = BrakingTerm(weight=7.0)  # no max_decel: the ideal actuator of the paper's tables
+    np.testing.assert_array_equal(ideal.values(inputs(states_at(2.5, 2.5), strip(marked=(30,)), controls=controls)),
+                                  [[0.0, 0.0]])
+    states = np.array([[[2.0, 0.0, 0.0], [2.5, 0.0, 0.0]]])
+    cfg = CostConfig(lambda_obs=5.0, lambda_dist=2.0)
+    off = trajectory_cost(states, controls, strip(marked=(30,)), np.array([9.0, 0.0]), cfg, braking_decel=4.0)
+    on = trajectory_cost(states, controls, strip(marked=(30,)), np.array([9.0, 0.0]),
+                         CostConfig(lambda_obs=5.0, lambda_dist=2.0, lambda_brake=7.0), braking_decel=4.0)
+    assert off.total[0] == pytest.approx(2.0 * (7.0 + 6.5)) and on.total[0] == pytest.approx(off.total[0] + 7.0)
+
+
 def test_smoothness_term_charges_each_control_change_at_the_state_it_leads_to() -> None:
     """u_0 = (1, 0), u_1 = (2, 0.1) from the command in effect (0, 0), scale (1, 0.1), weight 3:
     C_u(u_0) = 1^2 + 0 = 1 at state 1, C_u(u_1) = 1^2 + 1^2 = 2 at state 2, nothing at state 0."""
@@ -124,7 +155,7 @@ def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() 
     result = trajectory_cost(states_at(0.05, 0.15, 0.25, 0.35), controls, strip(marked=(1,)), np.array([1.05, 0.0]),
                              config, np.ones(2), np.zeros(2), breakdown=True)
     shares = result.breakdown(0)
-    assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0}, rel=1e-12)
+    assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0, "braking": 0.0}, rel=1e-12)
     assert result.total[0] == pytest.approx(150039.0, rel=1e-12)
     assert result.collided[0] and not result.reached[0] and result.end_index[0] == 3
 
@@ -224,7 +255,7 @@ def test_random_batches_match_the_reference(seed: int, lambda_u: float) -> None:
 def test_cost_terms_follow_the_config() -> None:
     terms = cost_terms(CostConfig(lambda_obs=5.0, lambda_dist=2.0, lambda_u=1.5, c_collided=9.0,
                                   goal_distance="geodesic"), np.array([1.0, 2.0]))
-    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness"]
+    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking"]
     assert (terms[0].weight, terms[0].c_collided) == (5.0, 9.0)
     assert (terms[1].weight, terms[1].distance) == (2.0, "geodesic")
     assert terms[2].weight == 1.5 and terms[2].scale.tolist() == [1.0, 2.0]
@@ -241,12 +272,12 @@ def test_the_plan_carries_its_cost_per_term(method: str) -> None:
     cost = CostConfig(lambda_u=5.0)
     controller = make_controller(method, cost=cost, horizon=20, sample_budget=256, seed=3)
     plan = controller.step(np.zeros(3), cm, np.array([4.0, 0.0]))
-    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness"}
+    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking"}
     assert sum(plan.cost_terms.values()) == pytest.approx(plan.cost, rel=1e-12)
     assert not plan.collided and not plan.reached
     assert plan.cost_terms["obstacle"] == pytest.approx(cost.lambda_obs * cm.footprint_cost(plan.states).sum(), rel=1e-12)
     assert plan.cost_terms["obstacle"] > 0 and plan.cost_terms["smoothness"] > 0
     keys = cost_term_values(plan)
-    assert sorted(keys) == ["cost_goal", "cost_obstacle", "cost_smoothness"]
+    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_obstacle", "cost_smoothness"]
     assert float(keys["cost_obstacle"]) == pytest.approx(plan.cost_terms["obstacle"], rel=1e-5)
     assert cost_term_values(None) == {}

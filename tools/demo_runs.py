@@ -6,7 +6,8 @@ Wilson interval, arrival times and paths, as markdown and JSON.
     .venv/bin/python tools/demo_runs.py --ros-free --seeds 0-19 --out out/demo_rosfree [--set NAME=VALUE]
 
 With --ros-free the same setting runs without DDS (issue 11's dead end, H3): the vehicle params
-file's settings in the ROS-free simulator (``sim/closed_loop.py``, the same ``Navigator``), mpc_1,
+file's settings in the ROS-free simulator (``sim/closed_loop.py``, the same ``Navigator``), mpc_1
+(or ``--worlds``: files, names or folders, e.g. the training set config/worlds/generated/mpc_train),
 LiDAR seed 0, controller seed = the run's seed, with the demo's timing (the cycle 50 ms after the
 scan, the command 30 ms after the cycle; ``--cycle-delay-ms``, ``--command-delay-ms``). Per run
 also the recoveries by trigger (no_solution / hold); ``--set`` overrides a node parameter.
@@ -53,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cycle-delay-ms", type=float, default=50.0, help="--ros-free: cycle after the scan")
     ap.add_argument("--command-delay-ms", type=float, default=30.0, help="--ros-free: command after the cycle")
     ap.add_argument("--time-limit", type=float, default=60.0, help="--ros-free: simulated s per run")
+    ap.add_argument("--worlds", nargs="+", default=None, metavar="WORLD",
+                    help="--ros-free: world files, names or folders (default mpc_1, the demo's); each with every seed")
     ap.add_argument("demo_args", nargs="*", help="after --: passed to uge-mpc demo")
     args = ap.parse_args(argv)
     if args.ros_free:
@@ -123,11 +126,13 @@ def ros_free(args: argparse.Namespace) -> int:
     for item in args.set:
         name, _, text = item.partition("=")
         values[name] = yaml.safe_load(text)
-    world = World.load(resolve_world_path("mpc_1"))
-    shortest = shortest_reference(world)
+    from uge_mpc_ros.bench.runner import world_entries
+
+    worlds = [World.load(path) for path, _ in world_entries(args.worlds or ["mpc_1"])]
+    shortest = {w.name: shortest_reference(w) for w in worlds}
     args.out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for seed in _seeds(args.seeds):
+    for world, seed in ((w, s) for w in worlds for s in _seeds(args.seeds)):
         settings = settings_from_values({**values, "seed": seed})
         nav = Navigator(settings)
         sim = SimConfig(time_limit=args.time_limit, safety_time=settings.navigator.safety_time,
@@ -135,8 +140,8 @@ def ros_free(args: argparse.Namespace) -> int:
         r = simulate(world, nav, config=sim, seed=0)
         driven = path_length(r.states)
         outcome = {"goal": "arrived", "collision": "collided", "time_limit": "timeout"}.get(r.reason, r.reason)
-        row = {"seed": seed, "outcome": outcome, "arrival_s": r.sim_time_s if r.success else None,
-               "path_m": round(driven, 2), "loops": loop_count(r.states), "spl": spl(r.success, driven, shortest),
+        row = {"world": world.name, "seed": seed, "outcome": outcome, "arrival_s": r.sim_time_s if r.success else None,
+               "path_m": round(driven, 2), "loops": loop_count(r.states), "spl": spl(r.success, driven, shortest[world.name]),
                "median_ms": round(1000 * float(np.median(r.compute_s)), 1), "monitor_stops": r.emergency_stops,
                "recoveries": dict(nav.recoveries), "stuck_cycles": r.statuses.count("stuck"),
                "min_clearance_m": round(float(world.clearance(r.states, settings.vehicle).min()), 3)}
@@ -144,12 +149,13 @@ def ros_free(args: argparse.Namespace) -> int:
         print(json.dumps(row), flush=True)
     arrived = [r for r in rows if r["outcome"] == "arrived"]
     in_time = [r for r in arrived if r["arrival_s"] <= TARGET_S]
-    report = {"settings": {"ros_free": True, "set": args.set, "cycle_delay_ms": args.cycle_delay_ms,
+    report = {"settings": {"ros_free": True, "set": args.set, "worlds": [w.name for w in worlds], "cycle_delay_ms": args.cycle_delay_ms,
                            "command_delay_ms": args.command_delay_ms, "time_limit_s": args.time_limit},
               "runs": len(rows), "arrived": len(arrived), "arrived_within_40s": len(in_time),
               "arrival_s_median": statistics.median(r["arrival_s"] for r in arrived) if arrived else None,
               "arrival_s_max": max(r["arrival_s"] for r in arrived) if arrived else None,
-              "failures": {r["seed"]: r["outcome"] for r in rows if r["outcome"] != "arrived"},
+              "failures": {f"{r['world']}/{r['seed']}": r["outcome"] for r in rows if r["outcome"] != "arrived"},
+              "spl_median": statistics.median(r["spl"] for r in rows) if rows else None,
               "runs_with_loops": sum(r["loops"] > 0 for r in rows),
               "monitor_stops_total": sum(r["monitor_stops"] for r in rows),
               "recoveries_total": {k: sum(r["recoveries"][k] for r in rows) for k in ("no_solution", "hold")},

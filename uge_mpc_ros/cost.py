@@ -12,7 +12,10 @@ In the spirit of Nav2's critics (without plugin loading), each part is a term th
 
 - :class:`ObstacleTerm`: lambda_obs C_obs(x_t);
 - :class:`GoalDistanceTerm`: lambda_dist times the straight-line or geodesic distance;
-- :class:`SmoothnessTerm`: lambda_u ||(u_{t-1} - u_{t-2}) / scale||^2 (the action regulariser).
+- :class:`SmoothnessTerm`: lambda_u ||(u_{t-1} - u_{t-2}) / scale||^2 (the action regulariser);
+- :class:`BrakingTerm`: lambda_brake C_obs of the footprint one stopping distance ahead of x_t
+  (not in the paper; 0 in its tables): a plan the truck could not stop on is costed before the
+  collision monitor has to stop it.
 
 The trajectory-level rules (:func:`trajectory_rules`: the collision latch and the goal stop)
 are applied once, on top of all terms: from the first colliding state on each term takes its
@@ -45,6 +48,10 @@ class CostConfig:
     # action regulariser, 0 in the paper's experiments
     lambda_u: float = field(default=0.0, metadata=param(
         "weight of the control-rate regulariser", range=(0.0, 1e9)))
+    # speed-dependent clearance, not in the paper (0: its tables); the vehicle file sets it
+    lambda_brake: float = field(default=0.0, metadata=param(
+        "weight of the braking-clearance cost: C_obs of the footprint v^2 / (2 max_decel) ahead of each planned "
+        "state, so plans slow down where the truck could not stop (0: off, the paper's)", range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
@@ -54,7 +61,7 @@ class CostConfig:
         "costmap)", choices=GOAL_DISTANCES))  # the paper's; "geodesic": cost-to-go around obstacles
 
     def __post_init__(self) -> None:
-        for name in ("lambda_obs", "lambda_dist", "lambda_u", "c_collided"):
+        for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "c_collided"):
             value = getattr(self, name)
             if not (value >= 0 and math.isfinite(value)):
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
@@ -159,11 +166,43 @@ class SmoothnessTerm:
         return None
 
 
-def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None) -> tuple[CostTerm, ...]:
-    """The terms of ``config`` in the paper's order (the order their values are added in)."""
+@dataclass(frozen=True)
+class BrakingTerm:
+    """lambda_brake C_obs of the footprint at x_t moved along its heading by the distance needed
+    to stop from the speed that reaches x_t, u_{t-1}[0]^2 / (2 decel) (backwards when reversing);
+    entry 0 (the state now) is 0, the collision monitor's. The stop is taken straight ahead, the
+    steering held straight while braking: on a curve that reaches further than the truck would
+    (the monitor rolls the held steering out). Without a braking limit (decel infinite) it adds
+    nothing. Not latched: a trajectory that has collided already costs C_collided."""
+
+    weight: float
+    decel: float = math.inf  # the planner's braking, VehicleConfig.max_decel (m/s^2)
+    name: str = "braking"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        out = np.zeros(inputs.states.shape[:2])
+        if not (math.isfinite(self.decel) and self.decel > 0):
+            return out
+        speed = inputs.controls[..., 0]  # (B, T): the speed that leads to state t + 1
+        reach = np.sign(speed) * speed ** 2 / (2.0 * self.decel)
+        ahead = inputs.states[:, 1:].copy()
+        ahead[..., 0] += reach * np.cos(ahead[..., 2])
+        ahead[..., 1] += reach * np.sin(ahead[..., 2])
+        out[:, 1:] = self.weight * inputs.costmap.footprint_cost(ahead)
+        return out
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> None:
+        return None
+
+
+def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
+               braking_decel: float = math.inf) -> tuple[CostTerm, ...]:
+    """The terms of ``config`` in the paper's order (the order their values are added in), then
+    the braking clearance (``braking_decel``: the vehicle's max_decel)."""
     return (ObstacleTerm(config.lambda_obs, config.c_collided),
             GoalDistanceTerm(config.lambda_dist, config.goal_distance),
-            SmoothnessTerm(config.lambda_u, control_scale))
+            SmoothnessTerm(config.lambda_u, control_scale),
+            BrakingTerm(config.lambda_brake, braking_decel))
 
 
 # -- the trajectory-level rules ----------------------------------------------------------------
@@ -293,14 +332,16 @@ def trajectory_cost(
     control_scale: np.ndarray | None = None,
     previous_command: np.ndarray | None = None,
     breakdown: bool = False,
+    braking_decel: float = math.inf,
 ) -> CostResult:
     """Cost of states (B, T+1, 3) driven by controls (B, T, 2) towards goal (2,).
 
     ``control_scale`` (2,) normalises the smoothness regulariser C_u(u_t) = ||(u_t - u_{t-1}) /
     scale||^2, with u_{-1} = ``previous_command`` (the command in effect; default: u_0, so the
     first change is free), summed over the counted steps. ``breakdown``: keep what
-    :meth:`CostResult.breakdown` needs.
+    :meth:`CostResult.breakdown` needs. ``braking_decel``: the deceleration of the braking
+    clearance (VehicleConfig.max_decel; the term is off with ``lambda_brake`` 0).
     """
     inputs = CostInputs(states, controls, costmap, goal, previous_command)
-    return evaluate_terms(inputs, cost_terms(config, control_scale), config.goal_radius, breakdown)
+    return evaluate_terms(inputs, cost_terms(config, control_scale, braking_decel), config.goal_radius, breakdown)
 

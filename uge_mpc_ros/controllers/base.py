@@ -272,7 +272,7 @@ class Controller(ABC):
         ``_plan`` asks for them (once per cycle), never a sample batch, whatever its size. A
         subclass that overrides this takes ``breakdown`` too (checked at class creation)."""
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
-                               self.command_in_effect, breakdown=breakdown)
+                               self.command_in_effect, breakdown=breakdown, braking_decel=self.vehicle.max_decel)
 
     def __init_subclass__(cls, **kwargs) -> None:
         super().__init_subclass__(**kwargs)
