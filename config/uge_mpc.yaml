@@ -82,6 +82,10 @@
       # pockets (UGE-MPC at 512, mpc_1 + mpc_3, 5 seeds each: 2/10 arrivals straight, 10/10
       # geodesic; docs/algorithms-notes.md, "Geodesic cost-to-go"). ~5 ms per cycle for the field.
       goal_distance: geodesic
+      # Braking clearance in the planner, off: on the training worlds 100 / 1000 cut the collision
+      # monitor's stops (58 -> 42 / 29 in 12 runs) and the arrivals (11/12 -> 8/12); the monitor
+      # stays the braking check (docs/algorithms-notes.md, "Braking clearance in the planner").
+      lambda_brake: 0.0
     goal_radius: 0.25
     local_map:
       size: 20.0             # m, robot-centred window (the LiDAR sees 10 m)
