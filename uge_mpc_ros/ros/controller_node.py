@@ -138,6 +138,10 @@ class ControllerNode(LifecycleNode):
         self.tf = TfListener(self, self.values["base_frame"])  # LiDAR mount, goals in other frames
         self.footprint_pub = self.create_publisher(PolygonStamped, "~/footprint", LATCHED)  # for RViz
         self._goal_yaw: float | None = None  # heading of a goal_pose being applied
+        # A goal_pose in another frame (RViz's 'map'): (frame, x, y) as sent, re-expressed in the
+        # odometry frame each cycle, so a map -> odom correction (relocalisation) moves it too
+        self._goal_anchor: tuple[str, float, float] | None = None
+        self._anchor_pending: tuple[str, float, float] | None = None  # the anchor of a goal being applied
 
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
@@ -303,6 +307,9 @@ class ControllerNode(LifecycleNode):
         goal = goal_from_values(self.values)
         changed = (goal is None) != (old_goal is None) or (goal is not None and not np.array_equal(goal, old_goal))
         yaw, self._goal_yaw = self._goal_yaw, None
+        if any(p.name in ("goal_x", "goal_y", "goal_enabled") for p in ours):
+            # a goal set any other way (a parameter, a goal_pose in the odometry frame) is not anchored
+            self._goal_anchor, self._anchor_pending = self._anchor_pending, None
         if self.navigator is not None:
             self.navigator.reconfigure(settings_from_values(self.values))  # taken at the next cycle
             if any(p.name in ("goal_x", "goal_y", "goal_enabled") for p in ours):
@@ -375,17 +382,44 @@ class ControllerNode(LifecycleNode):
         if goal is None:  # no transform to the odometry frame: refused, the reason logged
             return
         x, y = goal
+        frame = msg.header.frame_id.lstrip("/")
+        self._anchor_pending = None if frame in ("", self.frame) else (frame, *(float(v) for v in cv.goal_of_pose(msg)))
         # the heading counts for the goal tolerance only in the odometry frame (not rotated here)
         yaw = cv.yaw_of(msg.pose.orientation) if msg.header.frame_id.lstrip("/") in ("", self.frame) else math.nan
         self._goal_yaw = yaw if math.isfinite(yaw) else None  # taken by _apply
         # atomically: one _apply, one set_goal, one goal status (not one per coordinate)
         result = self.set_parameters_atomically([Parameter("goal_x", value=x), Parameter("goal_y", value=y),
                                                  Parameter("goal_enabled", value=True)])
-        self._goal_yaw = None
+        self._goal_yaw = self._anchor_pending = None
         if not result.successful:
             self.get_logger().warning(f"goal_pose refused: {result.reason}")
         else:
             self.get_logger().info(f"goal ({x:.2f}, {y:.2f}) from goal_pose", throttle_duration_sec=2.0)
+
+    def _follow_goal_anchor(self) -> None:
+        """A goal sent in another frame (map) stays where it was sent in that frame: re-expressed in
+        the odometry frame with the latest transforms, it moves when map -> odom is corrected (a
+        relocalisation) by more than goal_tolerance. Converted once, the truck drove to where the
+        goal had been before the correction, and reported it reached there."""
+        if self._goal_anchor is None or not self.values["goal_enabled"]:
+            return
+        frame, x, y = self._goal_anchor
+        point = self.tf.goal_in(self.frame, frame, x, y, quiet=True)
+        if point is None:
+            return  # the transform went away: the goal stays where it last was
+        old = (self.values["goal_x"], self.values["goal_y"])
+        tolerance = self.navigator.settings.navigator.goal_tolerance
+        if math.hypot(point[0] - old[0], point[1] - old[1]) <= tolerance:
+            return
+        self._anchor_pending = self._goal_anchor
+        result = self.set_parameters_atomically([Parameter("goal_x", value=point[0]),
+                                                 Parameter("goal_y", value=point[1])])
+        self._anchor_pending = None
+        if result.successful:
+            self._warn(f"goal ({x:.2f}, {y:.2f}) in {frame!r} moved with {frame} -> {self.frame}: now "
+                       f"({point[0]:.2f}, {point[1]:.2f}) in {self.frame!r} (was ({old[0]:.2f}, {old[1]:.2f}))")
+        else:
+            self._warn(f"goal in {frame!r} not moved with {frame} -> {self.frame}: {result.reason}")
 
     def _held_stop(self) -> np.ndarray:
         """Zero speed with the steering last sent: a stop on the arc being driven (the drive brakes
@@ -450,6 +484,7 @@ class ControllerNode(LifecycleNode):
             outside, self._sent_outside_cycle = self._sent_outside_cycle, None
         if outside is not None:
             self.navigator.stage.reset(outside)
+        self._follow_goal_anchor()
         try:
             cycle = self.navigator.cycle(now)
         except Exception as exc:  # noqa: BLE001 - a bug must stop the vehicle, not the node

@@ -107,21 +107,26 @@ class TfListener:
         transform; (None, why) when TF cannot give it."""
         return base_pose_through(self.tree, child_frame, self.base_frame, pose)
 
-    def goal_in(self, target_frame: str, frame_id: str, x: float, y: float) -> tuple[float, float] | None:
+    def goal_in(self, target_frame: str, frame_id: str, x: float, y: float,
+                quiet: bool = False) -> tuple[float, float] | None:
         """(x, y) given in ``frame_id`` expressed in ``target_frame`` (the odometry frame), with
-        the latest transforms; None (reason logged, throttled) if TF cannot connect the two."""
+        the latest transforms; None (reason logged, throttled) if TF cannot connect the two.
+        ``quiet``: nothing is logged (the node re-converts an anchored goal every cycle)."""
         if frame_id.lstrip("/") in ("", target_frame):
             return x, y
         try:
             point = self.tree.lookup(target_frame, frame_id).apply((x, y, 0.0))
         except FrameError as exc:
-            self._warn(f"goal in frame {frame_id!r} refused: {exc}")
+            if not quiet:
+                self._warn(f"goal in frame {frame_id!r} refused: {exc}")
             return None
         if not all(math.isfinite(v) for v in point[:2]):
-            self._warn(f"goal in frame {frame_id!r} refused: not finite in {target_frame!r}")
+            if not quiet:
+                self._warn(f"goal in frame {frame_id!r} refused: not finite in {target_frame!r}")
             return None
-        self.node.get_logger().info(f"goal ({x:.2f}, {y:.2f}) in {frame_id!r} is ({point[0]:.2f}, {point[1]:.2f}) "
-                                    f"in {target_frame!r} (latest transform)")
+        if not quiet:
+            self.node.get_logger().info(f"goal ({x:.2f}, {y:.2f}) in {frame_id!r} is ({point[0]:.2f}, {point[1]:.2f}) "
+                                        f"in {target_frame!r} (latest transform)")
         return float(point[0]), float(point[1])
 
     def _warn(self, text: str) -> None:

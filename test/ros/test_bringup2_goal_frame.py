@@ -1,0 +1,64 @@
+"""Second bring-up review: a goal sent in RViz's 'map' frame while map -> odom is corrected.
+
+AMCL or slam_toolbox correct map -> odom all the time, and a relocalisation jumps it. The goal
+was converted into odom once, when it arrived, so after a correction the truck drove to where
+the goal had been in the world before it (and reported it reached there). Now the goal stays
+where it was sent in its own frame: re-expressed with the latest transform at every cycle."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from rclpy.parameter import Parameter
+
+from uge_mpc_ros.frames import quaternion_of
+from uge_mpc_ros.ros import conversions as cv
+
+pytestmark = pytest.mark.dds
+
+
+def _map_odom(node, x: float, y: float, yaw: float, stamp_ns: int) -> None:
+    node.tf.tree.set("map", "odom", (x, y, 0.0), tuple(quaternion_of(yaw=yaw)), stamp_ns)
+
+
+def _goal(node) -> tuple[float, float]:
+    return node.get_parameter("goal_x").value, node.get_parameter("goal_y").value
+
+
+def test_a_map_goal_follows_a_relocalisation_of_map_to_odom(in_process_controller):
+    node = in_process_controller
+    _map_odom(node, 0.0, 0.0, 0.0, 1)
+    node._on_goal(cv.goal_pose_msg(np.array([5.0, 2.0]), 0, "map"))
+    assert _goal(node) == pytest.approx((5.0, 2.0))
+    # relocalised: odom's origin is at map (1, -0.5), turned +90 deg; map (5, 2) is odom (2.5, -4)
+    _map_odom(node, 1.0, -0.5, np.pi / 2, 2)
+    node._on_timer()  # a cycle (no odometry yet: it waits), which re-expresses the goal first
+    assert _goal(node) == pytest.approx((2.5, -4.0), abs=1e-9)
+    assert np.allclose(node.navigator.goal, [2.5, -4.0])
+    # a correction within goal_tolerance (0.05 m) leaves the goal alone (no parameter churn)
+    _map_odom(node, 1.03, -0.5, np.pi / 2, 3)
+    node._on_timer()
+    assert _goal(node) == pytest.approx((2.5, -4.0), abs=1e-9)
+
+
+def test_a_goal_set_another_way_is_no_longer_anchored_in_map(in_process_controller):
+    node = in_process_controller
+    _map_odom(node, 0.0, 0.0, 0.0, 1)
+    node._on_goal(cv.goal_pose_msg(np.array([5.0, 2.0]), 0, "map"))
+    assert node.set_parameters_atomically([Parameter("goal_x", value=7.0), Parameter("goal_y", value=1.0)]).successful
+    _map_odom(node, 2.0, 0.0, 0.0, 2)
+    node._on_timer()
+    assert _goal(node) == pytest.approx((7.0, 1.0))  # the operator's goal, in odom, stays
+    # a goal_pose in the odometry frame replaces a map goal: not moved either
+    node._on_goal(cv.goal_pose_msg(np.array([5.0, 2.0]), 0, "map"))
+    assert _goal(node) == pytest.approx((3.0, 2.0))
+    node._on_goal(cv.goal_pose_msg(np.array([4.0, 4.0]), 0, "odom"))
+    _map_odom(node, 0.0, 0.0, 0.0, 3)
+    node._on_timer()
+    assert _goal(node) == pytest.approx((4.0, 4.0))
+    # a cancel (goal_enabled false) ends the anchor: re-enabling keeps the odom goal as it was
+    node._on_goal(cv.goal_pose_msg(np.array([5.0, 2.0]), 0, "map"))
+    assert node.set_parameters_atomically([Parameter("goal_enabled", value=False)]).successful
+    _map_odom(node, 1.0, 0.0, 0.0, 4)
+    node._on_timer()
+    assert _goal(node) == pytest.approx((5.0, 2.0)) and node.navigator.goal is None
