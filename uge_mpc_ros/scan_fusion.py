@@ -20,23 +20,39 @@ from .input_gate import Admitted
 from .local_map import RollingCostmap, ScanStats
 
 
+# A return nearer than range_max by this much cannot leave the range by the next scan (a truck
+# moves < 0.5 m between two scans at 5 m/s and 10 Hz): a scan without any return after one is blind.
+BLIND_MARGIN_M = 1.0
+
+
 class ScanFusion:
     def __init__(self, faults: list[str]) -> None:
         self.faults = faults
         self.last_scan_ns = -1  # the newest scan fused so far (-1: none)
-        self.refused = 0  # headers the map rejected
+        self.refused = 0  # headers the map rejected, blind scans
         self.empty_scans = 0  # fused but without a single valid beam
         self.invalid_beams = 0  # NaN / negative / zero / below range_min values ignored
+        self.blind_scans = 0  # refused: no return at all from a LiDAR that had near returns
+        self._had_near: dict[str, bool] = {}  # scan frame -> its last fused scan had a near return
 
     def reset(self) -> None:
         """No scan fused yet (the clock jumped back)."""
         self.last_scan_ns = -1
+        self._had_near.clear()
 
     def fuse(self, scans: Iterable[Admitted], now_ns: int, local_map: RollingCostmap, mount: PlanarMount) -> int:
         """Fuse ``scans`` (stamp order, each with the base pose at its stamp) into ``local_map``
         with their own mount or ``mount``; returns how many taught the map something."""
         fused = 0
         for stamp, scan, pose in scans:
+            near, blind = self._returns(scan, local_map)
+            if blind:
+                self.blind_scans += 1
+                self.refused += 1
+                self.faults.append(f"scan refused: no return in any of its {np.asarray(scan.ranges).size} beams, the "
+                                   f"previous scan had returns within {scan.range_max - BLIND_MARGIN_M:g} m (LiDAR "
+                                   f"blinded, stopped or its data invalid?): not used to clear the map nor as fresh")
+                continue
             try:
                 stats = self._update(local_map, pose, scan, scan.mount or mount)
             except ValueError as exc:  # malformed header
@@ -48,9 +64,26 @@ class ScanFusion:
                 self.empty_scans += 1
                 self.faults.append(f"scan without a valid beam ({stats.beams} beams)")
                 continue
+            self._had_near[scan.frame] = near
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
         return fused
+
+    def _returns(self, scan, local_map: RollingCostmap) -> tuple[bool, bool]:
+        """Whether ``scan`` has a return nearer than range_max - BLIND_MARGIN_M, and whether it is
+        blind: every valid beam reads "no return" although the previous scan of its LiDAR had a
+        near return and the map still holds obstacles (it was not cleared since). Slamtec's driver turns every invalid measurement (0) into inf, and publishes
+        a scan of them when all its data is invalid: fused, such scans cleared every obstacle
+        within range_max in a few scans and kept the scans "fresh", so the truck drove on blind.
+        A near obstacle does not leave the range of a 360-degree LiDAR from one scan to the next;
+        scans without returns from the start (an empty world), or after the map was cleared (a new
+        odometry track, a new mount), are fused as before."""
+        ranges = np.asarray(scan.ranges, dtype=float).ravel()
+        hit, no_return = _classes(ranges, scan.range_min, scan.range_max)
+        near = bool((hit & (ranges < scan.range_max - BLIND_MARGIN_M)).any())
+        blind = (self._had_near.get(scan.frame, False) and not hit.any() and bool(no_return.any())
+                 and bool(local_map.occupied.any()))
+        return near, blind
 
     @staticmethod
     def _update(local_map: RollingCostmap, pose: np.ndarray, scan, mount: PlanarMount) -> ScanStats:
