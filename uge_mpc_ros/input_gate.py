@@ -93,6 +93,15 @@ Queued = tuple[int, Scan]
 Admitted = tuple[int, Scan, np.ndarray]
 
 
+# Stamps this far from the cycle time are no latency: the publisher runs on another clock.
+OTHER_CLOCK_NS = 60_000_000_000
+
+
+def _clock_hint(delta_ns: int) -> str:
+    return (" (stamped on another clock: system time against /clock, use_sim_time set on one node only?)"
+            if abs(delta_ns) > OTHER_CLOCK_NS else "")
+
+
 def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
@@ -184,7 +193,8 @@ class InputGate:
         deferred, self._deferred = sorted(self._deferred, key=lambda d: d[0]), []
         for stamp, pose in deferred:
             if stamp > now_ns + MAX_CLOCK_SKEW_NS:
-                self._refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future")
+                self._refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
+                                  f"{_clock_hint(stamp - now_ns)}")
             else:
                 self._accept_odom(stamp, pose, "")  # the frame was checked at arrival
         self._odom_horizon_ns = now_ns + self.config.period_ns + MAX_CLOCK_SKEW_NS
@@ -195,7 +205,8 @@ class InputGate:
         known: it must not keep the odometry "fresh"."""
         newest = self.odom.newest
         if newest is not None and newest[0] > now_ns + MAX_CLOCK_SKEW_NS:
-            self.faults.append(f"odom dropped: stamp {(newest[0] - now_ns) * 1e-9:.3f} s in the future")
+            self.faults.append(f"odom dropped: stamp {(newest[0] - now_ns) * 1e-9:.3f} s in the future"
+                               f"{_clock_hint(newest[0] - now_ns)}")
             self.odom_refused += self.odom.drop_newer_than(now_ns + MAX_CLOCK_SKEW_NS)
             newest = self.odom.newest
         if newest is None or last_scan_ns < 0:
@@ -233,12 +244,22 @@ class InputGate:
                 pose = self._sweep_poses(stamp, scan, pose)
             if reason is None and pose is None:
                 pending = self.odom.jump_pending_since is not None
-                reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp")
+                reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp"
+                                             + self._odom_offset(stamp))
             if reason is not None:
                 self.scans_refused += 1
                 self.faults.append(reason)
                 continue
             yield stamp, scan, pose
+
+    def _odom_offset(self, stamp: int) -> str:
+        """Where the newest odometry lies from a scan stamp that has none, when farther than
+        stale_timeout (a driver lagging by seconds, or on another clock)."""
+        newest = self.odom.newest
+        d = 0 if newest is None else stamp - int(newest[0])
+        if abs(d) <= self.config.stale_ns:  # beside the history by less: the usual start-up order
+            return ""
+        return f" (the newest odometry is {abs(d) * 1e-9:.3f} s {'older' if d > 0 else 'newer'}{_clock_hint(d)})"
 
     def _sweep_poses(self, stamp: int, scan: Scan, pose: np.ndarray) -> np.ndarray:
         """The poses of the beam segments of a sweep (one pose if the vehicle did not move):
@@ -291,9 +312,10 @@ class InputGate:
             return (f"scan refused: time_increment={scan.time_increment!r} s gives a {sweep:.3g} s sweep (more than "
                     f"{MAX_SWEEP_S:g} s): set scan_deskew false if the driver's time_increment is wrong")
         if stamp > now_ns + MAX_CLOCK_SKEW_NS:
-            return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
+            return f"scan refused: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future{_clock_hint(stamp - now_ns)}"
         if now_ns - stamp > self.config.stale_ns:
-            return f"scan refused: {(now_ns - stamp) * 1e-9:.3f} s old (stale_timeout {self.config.stale_timeout} s)"
+            return (f"scan refused: {(now_ns - stamp) * 1e-9:.3f} s old (stale_timeout {self.config.stale_timeout} s)"
+                    f"{_clock_hint(now_ns - stamp)}")
         return None
 
     def pose_at(self, stamp_ns: int) -> np.ndarray | None:

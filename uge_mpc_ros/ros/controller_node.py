@@ -350,7 +350,7 @@ class ControllerNode(LifecycleNode):
         mount, changed = self.tf.scan_mount(msg.header.frame_id, self.navigator.settings.navigator.lidar_mount)
         if changed:
             self.navigator.map.clear()  # what was fused with the previous mount is void
-        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"]), mount=mount)
+        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"], self.values["scan_time_reversed"]), mount=mount)
         self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), scan)  # checked at the cycle
 
     def _on_odom(self, msg: Odometry) -> None:
@@ -533,7 +533,11 @@ class ControllerNode(LifecycleNode):
                 self._warn(fault)
         if cycle.status in ("stale_odom", "stale_scan"):
             which = "odometry" if cycle.status == "stale_odom" else "scans"
-            self._warn(f"no fresh {which} for more than stale_timeout: commanding standstill")
+            newest = cycle.odom_stamp_ns if cycle.status == "stale_odom" else cycle.scan_stamp_ns
+            # odometry that arrives, but stamped on another clock, is stale too: say how old it is
+            age = "" if newest < 0 else (f" (the newest is {(cycle.stamp_ns - newest) * 1e-9:.3f} s old on the "
+                                         f"{'simulated (/clock)' if self._sim_time() else 'system'} clock)")
+            self._warn(f"no fresh {which} for more than stale_timeout{age}: commanding standstill")
         elif self._last_status in ("stale_odom", "stale_scan"):
             log.info(f"data back ({self._last_status} cleared): {cycle.status}")
         if cycle.goal_status in ("outside_window", "in_obstacle") and cycle.goal_status != self._last_goal:

@@ -79,17 +79,21 @@ def odom_msg(pose: np.ndarray, speed: float, yaw_rate: float, ns: int, frame: st
     return msg
 
 
-def scan_of_msg(msg: Any, deskew: bool = True) -> Scan:
+def scan_of_msg(msg: Any, deskew: bool = True, time_reversed: bool = False) -> Scan:
     """A LaserScan with ``angle_increment < 0`` (beams listed clockwise, as some drivers publish
     an inverted sensor) is the same set of beams listed the other way round: reversed here, so
     the map, which needs increasing angles, fuses it instead of refusing it. ``deskew``: keep the
     message's ``time_increment`` (the navigator then fuses each part of the sweep from the pose
-    of its time); false, or a non-finite value: an instantaneous scan. Intensities are not used."""
+    of its time); false, or a non-finite value: an instantaneous scan. ``time_reversed``: the
+    driver lists the beams last measured first with a positive ``time_increment`` (Slamtec's
+    drivers: the sensor turns clockwise, the listing runs counter-clockwise); the times are run
+    backwards, so the stamp stays the first measured beam's. Intensities are not used."""
     with np.errstate(invalid="ignore"):  # any NaN payload becomes NaN (an ignored beam), silently
         ranges = np.asarray(msg.ranges, dtype=float)
     amin, inc, amax = float(msg.angle_min), float(msg.angle_increment), float(msg.angle_max)
     ti = float(getattr(msg, "time_increment", 0.0)) if deskew else 0.0
     ti = ti if math.isfinite(ti) else 0.0
+    ti = -ti if time_reversed else ti
     if inc < 0 and math.isfinite(inc) and math.isfinite(amin) and ranges.size:
         first = amin + inc * (ranges.size - 1)  # the last beam listed is the most clockwise
         # angle_max keeps its distance to angle_min, so the gate's beam-count check still applies

@@ -60,6 +60,9 @@ class NodeParams:
     scan_deskew: bool = field(default=True, metadata=param(
         "fuse each part of a scan from the pose at its time (LaserScan.time_increment; the stamp is the first "
         "beam's); false: from the pose at the stamp (a driver whose time_increment is wrong)"))
+    scan_time_reversed: bool = field(default=False, metadata=param(
+        "the driver lists each scan's beams last measured first although its time_increment is positive "
+        "(Slamtec sllidar_ros2 / rplidar_ros with inverted false): deskew runs their times backwards"))
     base_frame: str = field(default="base_link", metadata=param(
         "frame of the odometry pose (rear axle): the LiDAR mount is looked up in TF as base_frame -> scan frame",
         read_only=True))
@@ -336,7 +339,8 @@ def safety_notes(values: Mapping[str, Any]) -> list[str]:
 # The parameters an operator must hear about when they change on a running vehicle.
 SAFETY_PREFIXES = ("vehicle.", "local_map.")
 SAFETY_NAMES = frozenset({"safety_time", "stale_timeout", "watchdog_timeout", "control_rate", "goal_approach",
-                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down", "scan_deskew"})
+                          "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down", "scan_deskew",
+                          "scan_time_reversed"})
 
 
 def is_safety_parameter(name: str) -> bool:

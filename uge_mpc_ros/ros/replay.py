@@ -471,7 +471,8 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
                 nav.map.clear()  # what this LiDAR fused with its previous mount is void (as on the node)
             last_mount[scan[1].frame] = scan[1].mount
             # a bag of a node that had no scan_deskew did not deskew (one without a config: default)
-            nav.on_scan(scan[0], scan[1] if values.get("scan_deskew", False) else replace(scan[1], time_increment=0.0))
+            ti = scan[1].time_increment * (-1.0 if values.get("scan_time_reversed", False) else 1.0)
+            nav.on_scan(scan[0], replace(scan[1], time_increment=ti if values.get("scan_deskew", False) else 0.0))
         if use_recorded and "prev_v" in data.cycles[k]:
             # the node may have published outside its cycle (watchdog zeros, e-stop, deactivate):
             # its command stage limited this cycle from what it had sent, so must replay's
