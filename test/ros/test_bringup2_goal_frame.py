@@ -62,3 +62,24 @@ def test_a_goal_set_another_way_is_no_longer_anchored_in_map(in_process_controll
     _map_odom(node, 1.0, 0.0, 0.0, 4)
     node._on_timer()
     assert _goal(node) == pytest.approx((5.0, 2.0)) and node.navigator.goal is None
+
+
+def test_replay_moves_a_map_goal_with_the_bags_map_to_odom_as_the_node_does(tmp_path):
+    """Someone else's log (no ~/config): RViz's goal in map, map -> odom on /tf corrected later."""
+    from foreign_bags import T0_NS, Spec, _Out, write_bag
+
+    from uge_mpc_ros.ros.replay import load_bag
+
+    out = _Out(tmp_path / "unused", "mcap")
+
+    def map_odom(t: float, x: float) -> tuple:
+        msg = out.tf("tf2_msgs/msg/TFMessage", [out.transform(int(t * 1e9), "map", "odom", (x, 0.0, 0.0),
+                                                              (0.0, 0.0, 0.0, 1.0))])
+        return ("/tf", "tf2_msgs/msg/TFMessage", T0_NS + int(t * 1e9), msg)
+
+    extra = [map_odom(0.0, 2.0), map_odom(0.5, 2.01), map_odom(1.0, 3.0)]  # 1 cm: within goal_tolerance
+    out.close()
+    data = load_bag(write_bag(tmp_path / "log", Spec(fmt="mcap", goal_frame="map", duration=1.5, extra=extra)))
+    goals = [g.tolist() for _, g in data.goals]
+    assert goals == [pytest.approx([6.0, 4.5]), pytest.approx([5.0, 4.5])], goals  # the goal (8, 4.5) in map
+    assert data.goals[1][0] - data.goals[0][0] == pytest.approx(1e9, abs=2e7)  # when map -> odom moved

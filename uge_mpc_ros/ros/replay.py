@@ -30,13 +30,14 @@ import numpy as np
 from ..costmap import Costmap
 from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, planar_mount
 from ..command_stage import command_figures
-from ..navigator import DRIVING, Navigator, Scan
+from ..navigator import DRIVING, Navigator, NavigatorConfig, Scan
 from . import conversions as cv
 from .bag import TOPICS, BagError, bag_topics, read_messages
 from .params import default_values, goal_from_values, settings_from_values
 
 _OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
 SCAN_TYPE, ODOM_TYPE, GOAL_TYPE = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped"
+_GOAL_TOLERANCE = NavigatorConfig().goal_tolerance  # a goal in another frame moves when its transform moves more
 GOAL_TOPICS = ("/goal_pose", "/move_base_simple/goal")  # Nav2 / RViz 2, and RViz of ROS 1
 MAX_BACKWARD_NS = 1_000_000_000  # stamps of one topic going back more than this: a restarted log
 MIN_GAP_NS = 1_000_000_000  # the grid skips a silence longer than this (or twice stale_timeout)
@@ -312,6 +313,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     without, changes, previous = {}, 0, ...
     last_tf: dict[str, int] = {}
     odom_refused: dict[str, int] = {}
+    anchor: tuple[str, float, float] | None = None  # a goal sent in another frame: it follows that frame (as on the node)
     for log_ns, _, kind, payload in events:
         if kind == "odom":
             ns, pose, child = payload
@@ -324,6 +326,13 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
             data.odom.append((ns, pose))
         elif kind == "tf":
             put(payload, False)
+            if anchor is not None and data.goals:
+                try:
+                    moved_goal = tree.lookup(data.odom_frame, anchor[0]).apply((anchor[1], anchor[2], 0.0))[:2]
+                except FrameError:
+                    moved_goal = None
+                if moved_goal is not None and float(np.hypot(*(moved_goal - data.goals[-1][1]))) > _GOAL_TOLERANCE:
+                    data.goals.append((log_ns - delay, np.asarray(moved_goal, dtype=float)))
             moved = [ns for _, child, _, _, ns in payload if child in links]
             if moved:
                 _check_monotonic("/tf", last_tf, max(moved), log_ns - events[0][0])
@@ -349,14 +358,16 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
         else:
             goal, frame = payload
             frame = frame.lstrip("/")
+            sent = None if frame in ("", data.odom_frame) else (frame, float(goal[0]), float(goal[1]))
             if frame not in ("", data.odom_frame):
                 try:
                     goal = tree.lookup(data.odom_frame, frame).apply((goal[0], goal[1], 0.0))[:2]
                 except FrameError as exc:
                     data.notes.append(f"goal ({goal[0]:.2f}, {goal[1]:.2f}) in frame {frame!r} refused: {exc}")
-                    continue
+                    continue  # the goal in force, and its anchor, stay (as on the node)
                 data.notes.append(f"goal in frame {frame!r} is ({goal[0]:.2f}, {goal[1]:.2f}) in {data.odom_frame!r}")
             data.goals.append((log_ns - delay, np.asarray(goal, dtype=float)))
+            anchor = sent
     for link, why in refused.items():
         data.notes.append(f"TF {link} refused: {why}")
     for why, n in odom_refused.items():
