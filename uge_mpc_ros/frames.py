@@ -188,6 +188,12 @@ class TransformTree:
         self._edges[child] = _Edge(parent, transform, int(stamp_ns), static)
         self.version += 1
 
+    def forget_dynamic(self) -> None:
+        """Drop every dynamic transform, keep the static ones (time jumped back: the newer stamps
+        held would refuse every transform of the new time line as older)."""
+        self._edges = {child: e for child, e in self._edges.items() if e.static}
+        self.version += 1
+
     def frames(self) -> set[str]:
         return set(self._edges) | {e.parent for e in self._edges.values()}
 

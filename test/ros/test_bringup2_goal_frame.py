@@ -83,3 +83,20 @@ def test_replay_moves_a_map_goal_with_the_bags_map_to_odom_as_the_node_does(tmp_
     goals = [g.tolist() for _, g in data.goals]
     assert goals == [pytest.approx([6.0, 4.5]), pytest.approx([5.0, 4.5])], goals  # the goal (8, 4.5) in map
     assert data.goals[1][0] - data.goals[0][0] == pytest.approx(1e9, abs=2e7)  # when map -> odom moved
+
+
+def test_a_backward_time_jump_drops_the_dynamic_transforms_so_the_new_ones_are_taken(in_process_controller):
+    """A bag played with --loop: its /tf starts again from older stamps. The tree kept the end of
+    the first pass (a newer dynamic transform is never replaced by an older one), so map -> odom
+    and any mount on /tf stayed frozen there; tf2_ros's buffer clears itself on such a jump."""
+    from types import SimpleNamespace
+
+    node = in_process_controller
+    node.tf.tree.set("base_link", "laser", (0.3, 0.0, 0.2), (0.0, 0.0, 0.0, 1.0), static=True)
+    _map_odom(node, 2.0, 0.0, 0.0, 50_000_000_000)  # the end of the first pass
+    node._on_time_jump(SimpleNamespace(delta=SimpleNamespace(nanoseconds=-49_000_000_000),
+                                       clock_change=SimpleNamespace(name="ROS_TIME_NO_CHANGE")))
+    _map_odom(node, 5.0, 0.0, 0.0, 1_000_000_000)  # the loop starts again
+    node._on_goal(cv.goal_pose_msg(np.array([8.0, 1.0]), 0, "map"))
+    assert _goal(node) == pytest.approx((3.0, 1.0))  # with the new map -> odom, not (6, 1)
+    assert node.tf.tree.lookup("base_link", "laser").translation[0] == pytest.approx(0.3)  # static: kept

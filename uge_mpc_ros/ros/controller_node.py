@@ -463,12 +463,14 @@ class ControllerNode(LifecycleNode):
     def _on_time_jump(self, jump: TimeJump) -> None:
         """A backward jump (a bag played with --loop, a simulator restart) or a switch between
         system and simulated time voids every stored stamp: start from empty inputs."""
+        self.tf.on_time_jump()  # also while unconfigured: the tree outlives the navigator
         if self.navigator is None:
             return
         self.navigator.reset_inputs()
         self._last_start_ns = None
         self.get_logger().warning(f"ROS time jumped by {jump.delta.nanoseconds * 1e-9:+.3f} s "
-                                  f"({jump.clock_change.name}): odometry, scans and local map cleared")
+                                  f"({jump.clock_change.name}): odometry, scans and local map cleared, "
+                                  f"dynamic transforms dropped")
 
     # -- the cycle --------------------------------------------------------------------------------
     def _on_timer(self) -> None:

@@ -68,6 +68,13 @@ class TfListener:
                 topic = "/tf_static" if static else "/tf"
                 self._warn(f"{topic}: {t.header.frame_id!r} -> {t.child_frame_id!r} refused: {exc}")
 
+    def on_time_jump(self) -> None:
+        """ROS time jumped back (a bag played with --loop, a simulator restarted): the dynamic
+        transforms held are newer than every one to come and would keep them out, frozen at the
+        end of the old time line (map -> odom, a mount on /tf); they are dropped, as tf2_ros's
+        buffer clears itself. The static ones stay."""
+        self.tree.forget_dynamic()
+
     # -- what the node asks -------------------------------------------------------------------
     def scan_mount(self, laser_frame: str, fallback: PlanarMount | None = None) -> tuple[PlanarMount | None, bool]:
         """The LiDAR in the base frame from TF, or None (use the lidar_* parameters, ``fallback``)
