@@ -197,6 +197,10 @@ class TransformTree:
     def frames(self) -> set[str]:
         return set(self._edges) | {e.parent for e in self._edges.values()}
 
+    def is_below(self, frame: str, ancestor: str) -> bool:
+        """Whether ``ancestor`` is on the way from ``frame`` to its root (a frame is not below itself)."""
+        return ancestor.lstrip("/") in self._ancestors(frame.lstrip("/"))[1:]
+
     def _ancestors(self, frame: str) -> list[str]:
         chain = [frame]
         while chain[-1] in self._edges and len(chain) <= len(self._edges) + 1:

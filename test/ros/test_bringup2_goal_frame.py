@@ -100,3 +100,15 @@ def test_a_backward_time_jump_drops_the_dynamic_transforms_so_the_new_ones_are_t
     node._on_goal(cv.goal_pose_msg(np.array([8.0, 1.0]), 0, "map"))
     assert _goal(node) == pytest.approx((3.0, 1.0))  # with the new map -> odom, not (6, 1)
     assert node.tf.tree.lookup("base_link", "laser").translation[0] == pytest.approx(0.3)  # static: kept
+
+
+def test_a_goal_in_a_frame_of_the_truck_is_converted_once_not_chased(in_process_controller):
+    """RViz's fixed frame on base_link: "5 m ahead" is where the truck was when it was sent; a goal
+    re-expressed from base_link at every cycle would run ahead of the truck for ever."""
+    node = in_process_controller
+    node.tf.tree.set("odom", "base_link", (1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 1)
+    node._on_goal(cv.goal_pose_msg(np.array([5.0, 0.0]), 0, "base_link"))
+    assert _goal(node) == pytest.approx((6.0, 0.0))
+    node.tf.tree.set("odom", "base_link", (3.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 2)  # the truck drove 2 m
+    node._on_timer()
+    assert _goal(node) == pytest.approx((6.0, 0.0))

@@ -383,7 +383,10 @@ class ControllerNode(LifecycleNode):
             return
         x, y = goal
         frame = msg.header.frame_id.lstrip("/")
-        self._anchor_pending = None if frame in ("", self.frame) else (frame, *(float(v) for v in cv.goal_of_pose(msg)))
+        # anchored in a frame above odom (map, world); one below it (base_link: RViz's fixed frame
+        # on the truck, "5 m ahead") moves with the truck: converted once, as Nav2 does
+        fixed = frame not in ("", self.frame) and not self.tf.tree.is_below(frame, self.frame)
+        self._anchor_pending = (frame, *(float(v) for v in cv.goal_of_pose(msg))) if fixed else None
         # the heading counts for the goal tolerance only in the odometry frame (not rotated here)
         yaw = cv.yaw_of(msg.pose.orientation) if msg.header.frame_id.lstrip("/") in ("", self.frame) else math.nan
         self._goal_yaw = yaw if math.isfinite(yaw) else None  # taken by _apply

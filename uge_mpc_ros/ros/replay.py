@@ -358,7 +358,8 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
         else:
             goal, frame = payload
             frame = frame.lstrip("/")
-            sent = None if frame in ("", data.odom_frame) else (frame, float(goal[0]), float(goal[1]))
+            fixed = frame not in ("", data.odom_frame) and not tree.is_below(frame, data.odom_frame)  # as the node
+            sent = (frame, float(goal[0]), float(goal[1])) if fixed else None
             if frame not in ("", data.odom_frame):
                 try:
                     goal = tree.lookup(data.odom_frame, frame).apply((goal[0], goal[1], 0.0))[:2]
