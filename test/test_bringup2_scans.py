@@ -69,3 +69,18 @@ def test_scans_without_returns_are_fused_in_an_empty_world_and_after_the_map_was
     for k in range(3):
         fusion.fuse([(k * MS, scan(wall(9.5)), np.zeros(3))], 10 * MS, m, mount)
     assert m.occupied.any() and fusion.fuse([(5 * MS, scan(), np.zeros(3))], 10 * MS, m, mount) == 1
+
+
+if __name__ == "__main__":  # the figures of docs/reliability.md: .venv/bin/python test/test_bringup2_scans.py
+    nav = Navigator(SMALL)
+    nav.set_goal(np.array([8.0, 0.0]))
+    for t in range(0, 500, 100):
+        nav.on_odom(t * MS, np.zeros(3))
+        nav.on_scan(t * MS, scan(wall()))
+        nav.cycle((t + 10) * MS)
+    for k, t in enumerate(range(500, 2500, 100), 1):
+        nav.on_odom(t * MS, np.zeros(3))
+        nav.on_scan(t * MS, scan())
+        c = nav.cycle((t + 10) * MS)
+        wall_kept = nav.map.costmap().point_cost(3.25, 0.05) >= 1.0
+        print(f"blind scan {k:2d}: {c.status:10s} v {c.command[0]:.2f} m/s, wall {'kept' if wall_kept else 'erased'}")

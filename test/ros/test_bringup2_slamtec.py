@@ -79,3 +79,10 @@ def test_the_node_runs_a_scans_times_backwards_with_scan_time_reversed(in_proces
     assert node.set_parameters([Parameter("scan_time_reversed", value=True)])[0].successful
     node._on_scan(msg)
     assert node.navigator.gate._scans[-1][1].time_increment == pytest.approx(-SWEEP_S / N)
+
+
+if __name__ == "__main__":  # the figures of docs/reliability.md: .venv/bin/python test/ros/test_bringup2_slamtec.py
+    for v, w in [(4.0, 0.0), (4.0, 4.0), (2.0, -3.0)]:
+        print(f"v {v} m/s, w {w} rad/s: worst mapped error deskewed as sent {mapped_error(v, w, True, False):.3f} m, "
+              f"not deskewed {mapped_error(v, w, False, False):.3f} m, "
+              f"scan_time_reversed {mapped_error(v, w, True, True):.3f} m")
