@@ -42,3 +42,4 @@ def test_a_second_publisher_on_the_odometry_topic_is_warned(in_process_controlle
         del first, second
     finally:
         helper.destroy_node()
+
