@@ -138,9 +138,9 @@ class ControllerNode(LifecycleNode):
         self.tf = TfListener(self, self.values["base_frame"])  # LiDAR mount, goals in other frames
         self.footprint_pub = self.create_publisher(PolygonStamped, "~/footprint", LATCHED)  # for RViz
         self._goal_yaw: float | None = None  # heading of a goal_pose being applied
+        self._odom_pubs_checked = -math.inf  # when the odometry topic's publishers were last counted
         # A goal_pose in another frame (RViz's 'map'): (frame, x, y) as sent, re-expressed in the
         # odometry frame each cycle, so a map -> odom correction (relocalisation) moves it too
-        self._odom_pubs_checked = -math.inf  # when the odometry topic's publishers were last counted
         self._goal_anchor: tuple[str, float, float] | None = None
         self._anchor_pending: tuple[str, float, float] | None = None  # the anchor of a goal being applied
 
@@ -381,8 +381,9 @@ class ControllerNode(LifecycleNode):
 
     def _check_odom_publishers(self) -> None:
         """Two estimators on one odometry topic (the wheel driver and robot_localization's EKF
-        both on odom) interleave two tracks that drift apart: jumps refused and confirmed back and
-        forth, the map cleared each time. Nothing in a message names its publisher: warn by count."""
+        both on odom) interleave two tracks that drift apart: a track zig-zagging between them
+        (scan poses between the two), or, once farther apart than a jump, every other message
+        refused. Nothing in a message names its publisher: warn by count."""
         now = time.monotonic()
         if now - self._odom_pubs_checked < 1.0 or len(self._subs) < 2:
             return
@@ -390,7 +391,8 @@ class ControllerNode(LifecycleNode):
         count = self._subs[1].get_publisher_count()
         if count > 1:
             self._warn(f"{self._subs[1].topic_name} has {count} publishers: their poses interleave (two estimators "
-                       f"drift apart: jumps, a cleared map); remap odom to one of them", every=10.0)
+                       f"drift apart: a zig-zag track, or every other message refused as a jump); remap odom to "
+                       f"one of them", every=10.0)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         goal = self.tf.goal_in(self.frame, msg.header.frame_id, *(float(v) for v in cv.goal_of_pose(msg)))
