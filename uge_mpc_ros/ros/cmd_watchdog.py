@@ -13,8 +13,12 @@ replaced by zero.
 
 Insert it by remapping the controller's outputs::
 
-    uge_mpc_node --ros-args -r /cmd_vel:=/cmd_vel_in -r /drive:=/drive_in ...
+    uge_mpc_node --ros-args -r cmd_vel:=cmd_vel_in -r drive:=drive_in ...
     cmd_watchdog --ros-args -p timeout:=0.25
+
+The names are relative, so both follow a namespace (``-r __ns:=/truck1``: ``/truck1/drive_in``
+-> ``/truck1/drive``); relative remap rules are expanded in the node's namespace, absolute ones
+(``-r /drive:=/drive_in``) match only a node without one.
 """
 
 from __future__ import annotations
@@ -78,13 +82,16 @@ class CmdWatchdog(Node):
         self.relayed = self.zeros = self.stalls = self.refused = 0
         self.steering = 0.0  # the steering angle last relayed on /drive (held by its zeros)
         qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)  # as the controller publishes
-        self.twist_pub = self.create_publisher(Twist, "/cmd_vel", qos)
-        self.drive_pub = self.create_publisher(AckermannDriveStamped, "/drive", qos)
-        self.create_subscription(Twist, "/cmd_vel_in", self._on_twist, qos)
-        self.create_subscription(AckermannDriveStamped, "/drive_in", self._on_drive, qos)
+        # relative, as the controller's: both move with -r __ns:=/truck (absolute names stayed
+        # global, so a namespaced controller's commands reached the drive unwatched)
+        self.twist_pub = self.create_publisher(Twist, "cmd_vel", qos)
+        self.drive_pub = self.create_publisher(AckermannDriveStamped, "drive", qos)
+        self.create_subscription(Twist, "cmd_vel_in", self._on_twist, qos)
+        self.create_subscription(AckermannDriveStamped, "drive_in", self._on_drive, qos)
         self.timer = self.create_timer(1.0 / rate, self._check, clock=self.steady)
-        self.get_logger().info(f"relaying /cmd_vel_in -> /cmd_vel and /drive_in -> /drive; zero after "
-                               f"{timeout:g} s of silence")
+        ns = self.get_namespace().rstrip("/")
+        self.get_logger().info(f"relaying {ns}/cmd_vel_in -> {ns}/cmd_vel and {ns}/drive_in -> {ns}/drive; zero "
+                               f"after {timeout:g} s of silence")
 
     def _now(self) -> int:
         return self.steady.now().nanoseconds
