@@ -71,6 +71,17 @@ def test_scans_without_returns_are_fused_in_an_empty_world_and_after_the_map_was
     assert m.occupied.any() and fusion.fuse([(5 * MS, scan(), np.zeros(3))], 10 * MS, m, mount) == 1
 
 
+
+def test_a_bad_header_is_refused_for_its_header_not_as_blind():
+    faults: list[str] = []
+    fusion, m = ScanFusion(faults), RollingCostmap(LocalMapConfig(), VehicleConfig())
+    mount = PlanarMount.forward(0.0)
+    fusion.fuse([(k * MS, scan(wall()), np.zeros(3)) for k in range(3)], 10 * MS, m, mount)
+    bad = Scan(np.full(360, np.inf), -math.pi, INC, 0.15, math.nan, frame="laser")
+    assert fusion.fuse([(5 * MS, bad, np.zeros(3))], 10 * MS, m, mount) == 0
+    assert fusion.blind_scans == 0 and "range limits" in faults[-1], faults
+
+
 if __name__ == "__main__":  # the figures of docs/reliability.md: .venv/bin/python test/test_bringup2_scans.py
     nav = Navigator(SMALL)
     nav.set_goal(np.array([8.0, 0.0]))

@@ -78,6 +78,8 @@ class ScanFusion:
         A near obstacle does not leave the range of a 360-degree LiDAR from one scan to the next;
         scans without returns from the start (an empty world), or after the map was cleared (a new
         odometry track, a new mount), are fused as before."""
+        if not (math.isfinite(scan.range_max) and scan.range_max > 0):
+            return False, False  # the map refuses the header, with its own reason
         ranges = np.asarray(scan.ranges, dtype=float).ravel()
         hit, no_return = _classes(ranges, scan.range_min, scan.range_max)
         near = bool((hit & (ranges < scan.range_max - BLIND_MARGIN_M)).any())
