@@ -188,8 +188,18 @@ class TransformTree:
         self._edges[child] = _Edge(parent, transform, int(stamp_ns), static)
         self.version += 1
 
+    def forget_dynamic(self) -> None:
+        """Drop every dynamic transform, keep the static ones (time jumped back: the newer stamps
+        held would refuse every transform of the new time line as older)."""
+        self._edges = {child: e for child, e in self._edges.items() if e.static}
+        self.version += 1
+
     def frames(self) -> set[str]:
         return set(self._edges) | {e.parent for e in self._edges.values()}
+
+    def is_below(self, frame: str, ancestor: str) -> bool:
+        """Whether ``ancestor`` is on the way from ``frame`` to its root (a frame is not below itself)."""
+        return ancestor.lstrip("/") in self._ancestors(frame.lstrip("/"))[1:]
 
     def _ancestors(self, frame: str) -> list[str]:
         chain = [frame]

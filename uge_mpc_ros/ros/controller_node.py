@@ -138,6 +138,11 @@ class ControllerNode(LifecycleNode):
         self.tf = TfListener(self, self.values["base_frame"])  # LiDAR mount, goals in other frames
         self.footprint_pub = self.create_publisher(PolygonStamped, "~/footprint", LATCHED)  # for RViz
         self._goal_yaw: float | None = None  # heading of a goal_pose being applied
+        self._odom_pubs_checked = -math.inf  # when the odometry topic's publishers were last counted
+        # A goal_pose in another frame (RViz's 'map'): (frame, x, y) as sent, re-expressed in the
+        # odometry frame each cycle, so a map -> odom correction (relocalisation) moves it too
+        self._goal_anchor: tuple[str, float, float] | None = None
+        self._anchor_pending: tuple[str, float, float] | None = None  # the anchor of a goal being applied
 
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
@@ -303,6 +308,9 @@ class ControllerNode(LifecycleNode):
         goal = goal_from_values(self.values)
         changed = (goal is None) != (old_goal is None) or (goal is not None and not np.array_equal(goal, old_goal))
         yaw, self._goal_yaw = self._goal_yaw, None
+        if any(p.name in ("goal_x", "goal_y", "goal_enabled") for p in ours):
+            # a goal set any other way (a parameter, a goal_pose in the odometry frame) is not anchored
+            self._goal_anchor, self._anchor_pending = self._anchor_pending, None
         if self.navigator is not None:
             self.navigator.reconfigure(settings_from_values(self.values))  # taken at the next cycle
             if any(p.name in ("goal_x", "goal_y", "goal_enabled") for p in ours):
@@ -343,12 +351,13 @@ class ControllerNode(LifecycleNode):
         mount, changed = self.tf.scan_mount(msg.header.frame_id, self.navigator.settings.navigator.lidar_mount)
         if changed:
             self.navigator.map.clear()  # what was fused with the previous mount is void
-        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"]), mount=mount)
+        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"], self.values["scan_time_reversed"]), mount=mount)
         self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), scan)  # checked at the cycle
 
     def _on_odom(self, msg: Odometry) -> None:
         if self.navigator is None:
             return
+        self._check_odom_publishers()
         problem = cv.quaternion_problem(msg.pose.pose.orientation)
         if problem is not None:
             self._warn(f"odom: {problem}")
@@ -370,22 +379,67 @@ class ControllerNode(LifecycleNode):
         else:
             self.frame = self.navigator.odom_frame or self.frame
 
+    def _check_odom_publishers(self) -> None:
+        """Two estimators on one odometry topic (the wheel driver and robot_localization's EKF
+        both on odom) interleave two tracks that drift apart: a track zig-zagging between them
+        (scan poses between the two), or, once farther apart than a jump, every other message
+        refused. Nothing in a message names its publisher: warn by count."""
+        now = time.monotonic()
+        if now - self._odom_pubs_checked < 1.0 or len(self._subs) < 2:
+            return
+        self._odom_pubs_checked = now
+        count = self._subs[1].get_publisher_count()
+        if count > 1:
+            self._warn(f"{self._subs[1].topic_name} has {count} publishers: their poses interleave (two estimators "
+                       f"drift apart: a zig-zag track, or every other message refused as a jump); remap odom to "
+                       f"one of them", every=10.0)
+
     def _on_goal(self, msg: PoseStamped) -> None:
         goal = self.tf.goal_in(self.frame, msg.header.frame_id, *(float(v) for v in cv.goal_of_pose(msg)))
         if goal is None:  # no transform to the odometry frame: refused, the reason logged
             return
         x, y = goal
+        frame = msg.header.frame_id.lstrip("/")
+        # anchored in a frame above odom (map, world); one below it (base_link: RViz's fixed frame
+        # on the truck, "5 m ahead") moves with the truck: converted once, as Nav2 does
+        fixed = frame not in ("", self.frame) and not self.tf.tree.is_below(frame, self.frame)
+        self._anchor_pending = (frame, *(float(v) for v in cv.goal_of_pose(msg))) if fixed else None
         # the heading counts for the goal tolerance only in the odometry frame (not rotated here)
         yaw = cv.yaw_of(msg.pose.orientation) if msg.header.frame_id.lstrip("/") in ("", self.frame) else math.nan
         self._goal_yaw = yaw if math.isfinite(yaw) else None  # taken by _apply
         # atomically: one _apply, one set_goal, one goal status (not one per coordinate)
         result = self.set_parameters_atomically([Parameter("goal_x", value=x), Parameter("goal_y", value=y),
                                                  Parameter("goal_enabled", value=True)])
-        self._goal_yaw = None
+        self._goal_yaw = self._anchor_pending = None
         if not result.successful:
             self.get_logger().warning(f"goal_pose refused: {result.reason}")
         else:
             self.get_logger().info(f"goal ({x:.2f}, {y:.2f}) from goal_pose", throttle_duration_sec=2.0)
+
+    def _follow_goal_anchor(self) -> None:
+        """A goal sent in another frame (map) stays where it was sent in that frame: re-expressed in
+        the odometry frame with the latest transforms, it moves when map -> odom is corrected (a
+        relocalisation) by more than goal_tolerance. Converted once, the truck drove to where the
+        goal had been before the correction, and reported it reached there."""
+        if self._goal_anchor is None or not self.values["goal_enabled"]:
+            return
+        frame, x, y = self._goal_anchor
+        point = self.tf.goal_in(self.frame, frame, x, y, quiet=True)
+        if point is None:
+            return  # the transform went away: the goal stays where it last was
+        old = (self.values["goal_x"], self.values["goal_y"])
+        tolerance = self.navigator.settings.navigator.goal_tolerance
+        if math.hypot(point[0] - old[0], point[1] - old[1]) <= tolerance:
+            return
+        self._anchor_pending = self._goal_anchor
+        result = self.set_parameters_atomically([Parameter("goal_x", value=point[0]),
+                                                 Parameter("goal_y", value=point[1])])
+        self._anchor_pending = None
+        if result.successful:
+            self._warn(f"goal ({x:.2f}, {y:.2f}) in {frame!r} moved with {frame} -> {self.frame}: now "
+                       f"({point[0]:.2f}, {point[1]:.2f}) in {self.frame!r} (was ({old[0]:.2f}, {old[1]:.2f}))")
+        else:
+            self._warn(f"goal in {frame!r} not moved with {frame} -> {self.frame}: {result.reason}")
 
     def _held_stop(self) -> np.ndarray:
         """Zero speed with the steering last sent: a stop on the arc being driven (the drive brakes
@@ -429,12 +483,14 @@ class ControllerNode(LifecycleNode):
     def _on_time_jump(self, jump: TimeJump) -> None:
         """A backward jump (a bag played with --loop, a simulator restart) or a switch between
         system and simulated time voids every stored stamp: start from empty inputs."""
+        self.tf.on_time_jump()  # also while unconfigured: the tree outlives the navigator
         if self.navigator is None:
             return
         self.navigator.reset_inputs()
         self._last_start_ns = None
         self.get_logger().warning(f"ROS time jumped by {jump.delta.nanoseconds * 1e-9:+.3f} s "
-                                  f"({jump.clock_change.name}): odometry, scans and local map cleared")
+                                  f"({jump.clock_change.name}): odometry, scans and local map cleared, "
+                                  f"dynamic transforms dropped")
 
     # -- the cycle --------------------------------------------------------------------------------
     def _on_timer(self) -> None:
@@ -450,6 +506,7 @@ class ControllerNode(LifecycleNode):
             outside, self._sent_outside_cycle = self._sent_outside_cycle, None
         if outside is not None:
             self.navigator.stage.reset(outside)
+        self._follow_goal_anchor()
         try:
             cycle = self.navigator.cycle(now)
         except Exception as exc:  # noqa: BLE001 - a bug must stop the vehicle, not the node
@@ -498,7 +555,11 @@ class ControllerNode(LifecycleNode):
                 self._warn(fault)
         if cycle.status in ("stale_odom", "stale_scan"):
             which = "odometry" if cycle.status == "stale_odom" else "scans"
-            self._warn(f"no fresh {which} for more than stale_timeout: commanding standstill")
+            newest = cycle.odom_stamp_ns if cycle.status == "stale_odom" else cycle.scan_stamp_ns
+            # odometry that arrives, but stamped on another clock, is stale too: say how old it is
+            age = "" if newest < 0 else (f" (the newest is {(cycle.stamp_ns - newest) * 1e-9:.3f} s old on the "
+                                         f"{'simulated (/clock)' if self._sim_time() else 'system'} clock)")
+            self._warn(f"no fresh {which} for more than stale_timeout{age}: commanding standstill")
         elif self._last_status in ("stale_odom", "stale_scan"):
             log.info(f"data back ({self._last_status} cleared): {cycle.status}")
         if cycle.goal_status in ("outside_window", "in_obstacle") and cycle.goal_status != self._last_goal:
