@@ -107,3 +107,27 @@ def test_a_stop_ends_at_exactly_zero():
     s = stage(previous=(1.2, 0.1))
     speeds = [s.shape(np.zeros(2), stop=True).command[0] for _ in range(3)]
     assert speeds[-1] == 0.0, speeds
+
+
+def test_a_limit_lowered_live_is_a_ramp_at_the_rate_limits_not_a_step():
+    """v_max 4 -> 1 and max_steer 0.52 -> 0.1 while the truck drives at 4 m/s on full lock (the
+    node rebuilds the stage with the new vehicle, reset to the command in force): the speed comes
+    down 0.4 m/s a period (max_decel 4) and the steering 0.3 rad (max_steer_rate 3), never
+    further out than before, and settles on the new limits; the drive is told max_decel.
+    Clipping the command in force into the new range first gave [1.0, 0.1] at once (30 m/s^2)."""
+    lowered = VehicleConfig(v_max=1.0, max_steer=0.1)
+    s = stage(previous=(4.0, 0.52), vehicle=lowered)
+    first = s.shape(np.array([1.0, 0.1]))
+    np.testing.assert_allclose(first.command, [3.6, 0.22], atol=1e-12)
+    assert first.acceleration == pytest.approx(VEHICLE.max_decel) and not first.emergency
+    speeds, steering = [first.command[0]], [first.command[1]]
+    for _ in range(10):
+        c = s.shape(np.array([1.0, 0.1])).command
+        speeds.append(c[0])
+        steering.append(c[1])
+    np.testing.assert_allclose(speeds[:8], [3.6, 3.2, 2.8, 2.4, 2.0, 1.6, 1.2, 1.0], atol=1e-9)
+    np.testing.assert_allclose(steering[:3], [0.22, 0.1, 0.1], atol=1e-9)
+    assert speeds[-1] == pytest.approx(1.0) and steering[-1] == pytest.approx(0.1)
+    # an e-stop meanwhile brakes from the speed in force at emergency_decel, not from the new v_max
+    s = stage(previous=(4.0, 0.0), vehicle=lowered)
+    np.testing.assert_allclose(s.shape(np.array([1.0, 0.0]), e_stop=True).command, [3.2, 0.0], atol=1e-12)

@@ -62,15 +62,21 @@ class ActuatorModel:
     def feasible_step(self, previous: np.ndarray, target: np.ndarray, period: float,
                       decel: float | None = None) -> np.ndarray:
         """The command nearest ``target`` reachable from ``previous`` within ``period`` s; with
-        ``decel`` (m/s^2) a speed decrease may use that deceleration instead of max_decel."""
+        ``decel`` (m/s^2) a speed decrease may use that deceleration instead of max_decel.
+
+        A ``previous`` outside the range (``v_max`` or ``max_steer`` lowered live below the
+        command in force, as a velocity smoother sees it) comes back into it at the rate limits,
+        never further out: the truck brakes at max_decel to the new limit instead of a step of
+        30 m/s^2 in one cycle (what clipping ``previous`` into the new range did)."""
         vehicle = self.vehicle
-        previous = np.clip(np.asarray(previous, float), self.lower, self.upper)
         target = np.clip(np.asarray(target, float), self.lower, self.upper)
         if not vehicle.actuator_limits:
             return target
+        previous = np.asarray(previous, float)
         rates = np.array([vehicle.max_accel, vehicle.max_decel if decel is None else decel,
                           vehicle.max_steer_rate]) * period
-        out = np.clip(_limited(previous, target, rates), self.lower, self.upper)
+        out = np.clip(_limited(previous, target, rates), np.minimum(self.lower, previous),
+                      np.maximum(self.upper, previous))
         out[np.abs(out) < 1e-12] = 0.0  # a stop ends at 0.0, not at a rounding residue
         return out
 
