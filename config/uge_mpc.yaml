@@ -17,6 +17,11 @@
     stale_timeout: 0.5       # s without odometry or scans -> zero command
     latency_compensation: true
     lidar_offset: 0.25       # m, LiDAR ahead of the rear axle
+    # The truck's Slamtec LiDAR through sllidar_ros2 / rplidar_ros with `inverted` false (their
+    # default) lists each sweep last measured beam first with a positive time_increment: deskew
+    # must run its times backwards (posts mapped 0.33-1.29 m off at 4 m/s otherwise, 0.02-0.03 m
+    # with it; docs/reliability.md, second bring-up review). false for a driver in time order.
+    scan_time_reversed: true
     # Collision monitor (not part of the paper's method; 0 turns it off): if the command, held
     # for 0.3 s (the reaction time) and then braked at vehicle.max_decel, would put the
     # footprint on a mapped obstacle, the truck brakes at emergency_decel (from 4 m/s: 1.2 m of
