@@ -148,3 +148,34 @@ def test_the_watchdogs_zero_drive_keeps_the_steering_last_relayed(domain_id):
         if dog is not None:
             dog.destroy_node()
         rclpy.try_shutdown()
+
+
+@pytest.mark.dds
+def test_the_watchdogs_zero_drive_brakes_at_stop_decel_not_as_fast_as_possible(domain_id):
+    """AckermannDrive's acceleration 0 means "as fast as possible": the zero says stop_decel
+    (default 8 m/s^2, the vehicle file's emergency_decel), or the value set; a relayed command
+    keeps its own."""
+    import rclpy
+    from ackermann_msgs.msg import AckermannDriveStamped
+    from rclpy.parameter import Parameter
+
+    from uge_mpc_ros.ros.cmd_watchdog import CmdWatchdog
+
+    rclpy.init(domain_id=domain_id)
+    dogs = []
+    try:
+        for overrides, expected in (([], 8.0), ([Parameter("stop_decel", value=5.5)], 5.5)):
+            dog = CmdWatchdog(parameter_overrides=overrides)
+            dogs.append(dog)
+            sent = []
+            dog.drive_pub.publish = sent.append
+            msg = AckermannDriveStamped()
+            msg.drive.speed, msg.drive.acceleration = 2.0, 3.0
+            dog._on_drive(msg)
+            assert sent[-1].drive.acceleration == pytest.approx(3.0)  # relayed as it came
+            dog.publish_zero("drive")
+            assert sent[-1].drive.speed == 0.0 and sent[-1].drive.acceleration == pytest.approx(expected)
+    finally:
+        for dog in dogs:
+            dog.destroy_node()
+        rclpy.try_shutdown()

@@ -7,7 +7,10 @@ tells the drive that commands stopped. This node relays ``/cmd_vel_in`` -> ``/cm
 zero on an output whose input has been silent for longer than ``timeout`` (default 0.25 s),
 again every ``1 / zero_rate`` s while it stays silent (also before the first command); the zero
 on ``/drive`` keeps the steering angle last relayed (a stop on the arc being driven, as the
-controller's own stops: a steering snap to straight at speed changes the path). Time is
+controller's own stops: a steering snap to straight at speed changes the path) and says
+``acceleration`` = ``stop_decel`` (default 8 m/s^2, the vehicle file's ``emergency_decel``):
+AckermannDrive reads 0 there as "as fast as possible", harder than the truck is known to brake
+without skidding. Time is
 the steady clock: a ROS-time jump neither starts nor hides a stall. A non-finite command is
 replaced by zero.
 
@@ -64,19 +67,25 @@ def _finite(*values: float) -> bool:
 
 
 class CmdWatchdog(Node):
-    def __init__(self) -> None:
-        super().__init__(NAME)
+    def __init__(self, **node_options) -> None:
+        super().__init__(NAME, **node_options)
         self.declare_parameter("timeout", 0.25, ParameterDescriptor(
             description="s without an input command after which zero is published", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0, step=0.0)]))
         self.declare_parameter("zero_rate", 20.0, ParameterDescriptor(
             description="zero commands per second while the input is silent (the check rate too)", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=1.0, to_value=1000.0, step=0.0)]))
+        self.declare_parameter("stop_decel", 8.0, ParameterDescriptor(
+            description="m/s^2 the zero /drive asks for in its acceleration field (0 would mean as fast as "
+                        "possible); the vehicle's emergency_decel", read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=100.0, step=0.0)]))
         refuse_unknown_parameters(self)  # a misspelt "timout" would leave the default unseen
         timeout = float(self.get_parameter("timeout").value)
         rate = float(self.get_parameter("zero_rate").value)
-        if not (0.01 <= timeout <= 10.0 and 1.0 <= rate <= 1000.0):
-            raise StartupError(f"timeout={timeout} s must be in [0.01, 10] and zero_rate={rate} Hz in [1, 1000]")
+        self.stop_decel = float(self.get_parameter("stop_decel").value)
+        if not (0.01 <= timeout <= 10.0 and 1.0 <= rate <= 1000.0 and 0.1 <= self.stop_decel <= 100.0):
+            raise StartupError(f"timeout={timeout} s must be in [0.01, 10], zero_rate={rate} Hz in [1, 1000] and "
+                               f"stop_decel={self.stop_decel} m/s^2 in [0.1, 100]")
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.gates = {"cmd_vel": Gate(timeout), "drive": Gate(timeout)}
         self.relayed = self.zeros = self.stalls = self.refused = 0
@@ -91,7 +100,7 @@ class CmdWatchdog(Node):
         self.timer = self.create_timer(1.0 / rate, self._check, clock=self.steady)
         ns = self.get_namespace().rstrip("/")
         self.get_logger().info(f"relaying {ns}/cmd_vel_in -> {ns}/cmd_vel and {ns}/drive_in -> {ns}/drive; zero "
-                               f"after {timeout:g} s of silence")
+                               f"after {timeout:g} s of silence, braking at {self.stop_decel:g} m/s^2")
 
     def _now(self) -> int:
         return self.steady.now().nanoseconds
@@ -123,6 +132,7 @@ class CmdWatchdog(Node):
         msg = AckermannDriveStamped()
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.drive.steering_angle = self.steering
+        msg.drive.acceleration = self.stop_decel  # a magnitude, as the controller's own stops
         return msg
 
     def _check(self) -> None:
