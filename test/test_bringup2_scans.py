@@ -10,26 +10,18 @@ import math
 
 import numpy as np
 
-from uge_mpc_ros.controllers import make_config
-from uge_mpc_ros.navigator import DRIVING, STALE_SCAN, Navigator, NavigatorSettings, Scan
+from uge_mpc_ros.navigator import DRIVING, STALE_SCAN, Navigator, Scan
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.frames import PlanarMount
 from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
 from uge_mpc_ros.scan_fusion import ScanFusion
 
-MS = 1_000_000
-INC = 2 * math.pi / 360
-SMALL = NavigatorSettings(controller=make_config("uge", horizon=30, sample_budget=256, mppi_samples=60))
+from navigator_fixtures import INC, MS, SMALL, scan, wall
 
 
-def scan(ranges: np.ndarray | None = None, frame: str = "laser") -> Scan:
-    return Scan(np.full(360, np.inf) if ranges is None else ranges, -math.pi, INC, 0.15, 10.0, frame=frame)
 
 
-def wall(distance: float = 3.0) -> np.ndarray:
-    r = np.full(360, np.inf)
-    r[170:191] = distance  # straight ahead, +-10 deg
-    return r
+
 
 
 def test_a_blinded_lidar_neither_erases_the_obstacles_nor_keeps_the_truck_driving():

@@ -7,28 +7,15 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from uge_mpc_ros.controllers import make_config
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.navigator import (DRIVING, GOAL_IN_OBSTACLE, GOAL_OK, GOAL_OUTSIDE, NO_SOLUTION, STALE_ODOM,
-                                   STALE_SCAN, Navigator, NavigatorSettings, Scan)
-
-MS = 1_000_000
-INC = 2 * math.pi / 360
-SMALL = NavigatorSettings(controller=make_config("uge", horizon=30, sample_budget=256, mppi_samples=60))
+                                   STALE_SCAN, Navigator)
+from navigator_fixtures import INC, MS, SMALL, scan, wall
 
 
-def scan(ranges=None, **changes) -> Scan:
-    fields = dict(ranges=np.full(360, np.inf) if ranges is None else np.asarray(ranges, float),
-                  angle_min=-math.pi, angle_increment=INC, range_min=0.15, range_max=10.0,
-                  angle_max=-math.pi + 359 * INC)
-    fields.update(changes)
-    return Scan(**fields)
 
 
-def wall(distance=3.0) -> np.ndarray:
-    r = np.full(360, np.inf)
-    r[170:191] = distance
-    return r
+
 
 
 def driving(goal=(5.0, 0.0)) -> Navigator:

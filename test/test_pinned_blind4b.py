@@ -20,21 +20,13 @@ from uge_mpc_ros.controllers import MppiConfig, make_config
 from uge_mpc_ros.costmap import CircleFootprint, Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.navigator import (DRIVING, NO_SOLUTION, RECOVERING, Navigator, NavigatorConfig,
-                                   NavigatorSettings, Scan)
+                                   NavigatorSettings)
 
 from constant_controller import ConstantCommand
-
-MS = 1_000_000
-INC = 2 * math.pi / 360
-SMALL = NavigatorSettings(controller=make_config("uge", horizon=30, sample_budget=256, mppi_samples=60))
+from navigator_fixtures import INC, MS, SMALL, scan, wall
 
 
-def scan(ranges=None, **changes) -> Scan:
-    fields = dict(ranges=np.full(360, np.inf) if ranges is None else np.asarray(ranges, float),
-                  angle_min=-math.pi, angle_increment=INC, range_min=0.15, range_max=10.0,
-                  angle_max=-math.pi + 359 * INC)
-    fields.update(changes)
-    return Scan(**fields)
+
 
 
 def driving(settings: NavigatorSettings = SMALL, goal=(5.0, 0.0)) -> Navigator:
@@ -115,10 +107,9 @@ class TestNavigatorRetune:
         (centre 2.817 m, reaching 3.10 m) does not."""
         nav = Navigator(SMALL)
         nav.set_goal(np.array([0.0, 8.0]))
-        wall = np.full(360, np.inf)
-        wall[170:191] = 3.0  # 3 m ahead of the LiDAR (0.25 m ahead of the axle): cell [3.2, 3.3)
+        ahead = wall(3.0)  # 3 m ahead of the LiDAR (0.25 m ahead of the axle): cell [3.2, 3.3)
         nav.on_odom(0, np.zeros(3))
-        nav.on_scan(0, scan(wall))
+        nav.on_scan(0, scan(ahead))
         assert nav.cycle(10 * MS).status == DRIVING
         narrow = nav.settings.vehicle
         wide = replace(narrow, width=1.2)

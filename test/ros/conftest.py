@@ -10,7 +10,7 @@ from typing import Any
 
 import pytest
 
-from ros_helpers import Client
+from ros_helpers import Client, controller_in_process
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.closed_loop import CONTROLLER_MODULE, FAKE_LIDAR_MODULE, node_command, start_process, stop_process
@@ -31,19 +31,8 @@ def domain_id():
 @pytest.fixture
 def in_process_controller(domain_id: int):
     """The controller node in this process (on the default context, shut down afterwards)."""
-    import rclpy
-
-    from uge_mpc_ros.ros.controller_node import ControllerNode
-
-    rclpy.init(domain_id=domain_id)
-    n = None
-    try:
-        n = ControllerNode()
+    with controller_in_process(domain_id) as n:
         yield n
-    finally:
-        if n is not None:
-            n.destroy_node()
-        rclpy.try_shutdown()
 
 
 @pytest.fixture

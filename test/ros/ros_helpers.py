@@ -2,14 +2,34 @@
 
 from __future__ import annotations
 
+import contextlib
 import subprocess
 import time
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 from uge_mpc_ros.ros.closed_loop import package_file
 
 PARAMS_FILE = package_file("config/uge_mpc.yaml")
+
+
+@contextlib.contextmanager
+def controller_in_process(domain_id: int, args: list[str] | None = None) -> Iterator:
+    """The controller node in this process, on the default context initialised with ``args``
+    (e.g. a --params-file), destroyed and shut down afterwards."""
+    import rclpy
+
+    from uge_mpc_ros.ros.controller_node import ControllerNode
+
+    rclpy.init(args=args, domain_id=domain_id)
+    n = None
+    try:
+        n = ControllerNode()
+        yield n
+    finally:
+        if n is not None:
+            n.destroy_node()
+        rclpy.try_shutdown()
 
 
 class Client:

@@ -9,6 +9,7 @@ import array
 
 import pytest
 from rclpy.parameter import Parameter
+from ros_helpers import controller_in_process
 
 from uge_mpc_ros.ros.params import check_node_values, safety_notes
 
@@ -17,21 +18,10 @@ pytestmark = pytest.mark.dds
 
 @pytest.fixture
 def node(domain_id, tmp_path):
-    import rclpy
-
-    from uge_mpc_ros.ros.controller_node import ControllerNode
-
     f = tmp_path / "p.yaml"
     f.write_text("/**:\n  ros__parameters:\n    autostart: false\n    safety_time: 0.3\n")
-    rclpy.init(args=["p", "--ros-args", "--params-file", str(f)], domain_id=domain_id)
-    n = None
-    try:
-        n = ControllerNode()
+    with controller_in_process(domain_id, ["p", "--ros-args", "--params-file", str(f)]) as n:
         yield n
-    finally:
-        if n is not None:
-            n.destroy_node()
-        rclpy.try_shutdown()
 
 
 def _set(node, **values):
