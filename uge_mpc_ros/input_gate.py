@@ -19,7 +19,7 @@ from typing import Callable, Iterator
 import numpy as np
 
 from .frames import PlanarMount
-from .odometry import OdometryTracker, TrackConfig
+from .odometry import OdometryTracker, TrackConfig, wrap
 
 MAX_CLOCK_SKEW_NS = 200_000_000
 MAX_DEFERRED_ODOM = 64
@@ -102,14 +102,10 @@ def _clock_hint(delta_ns: int) -> str:
             if abs(delta_ns) > OTHER_CLOCK_NS else "")
 
 
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi
-
-
 def _arc_ahead(p0: np.ndarray, p1: np.ndarray, dt: float, ahead: float) -> np.ndarray:
     """The pose ``ahead`` s after ``p1`` on the arc of constant speed and yaw rate that took
     ``p0`` to ``p1`` in ``dt`` s (a straight line when the heading did not change)."""
-    turn = _wrap(float(p1[2] - p0[2]))
+    turn = wrap(float(p1[2] - p0[2]))
     chord = np.array([p1[0] - p0[0], p1[1] - p0[1]])
     mid = float(p0[2]) + 0.5 * turn  # an arc's chord runs along its mean heading
     sign = 1.0 if float(np.dot(chord, [math.cos(mid), math.sin(mid)])) >= 0 else -1.0
@@ -121,7 +117,7 @@ def _arc_ahead(p0: np.ndarray, p1: np.ndarray, dt: float, ahead: float) -> np.nd
         dx, dy = v * ahead * math.cos(th0), v * ahead * math.sin(th0)
     else:
         dx, dy = v / w * (math.sin(th1) - math.sin(th0)), -v / w * (math.cos(th1) - math.cos(th0))
-    return np.array([float(p1[0]) + dx, float(p1[1]) + dy, _wrap(th1)])
+    return np.array([float(p1[0]) + dx, float(p1[1]) + dy, wrap(th1)])
 
 
 class InputGate:
@@ -156,12 +152,12 @@ class InputGate:
         stamp_ns = int(stamp_ns)
         pose = np.asarray(pose, dtype=float)
         if pose.shape != (3,) or not np.isfinite(pose).all():
-            return self._refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
+            return self.refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
         if frame and self.odom_frame and frame != self.odom_frame:
-            return self._refuse_odom(f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}")
+            return self.refuse_odom(f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}")
         if self._odom_horizon_ns is not None and stamp_ns > self._odom_horizon_ns:
             if len(self._deferred) >= MAX_DEFERRED_ODOM:
-                return self._refuse_odom(f"odom refused: more than {MAX_DEFERRED_ODOM} messages stamped "
+                return self.refuse_odom(f"odom refused: more than {MAX_DEFERRED_ODOM} messages stamped "
                                          f"after the last cycle")
             self._deferred.append((stamp_ns, pose))  # decided at the next cycle, when the time is known
             return None
@@ -170,7 +166,7 @@ class InputGate:
     def _accept_odom(self, stamp_ns: int, pose: np.ndarray, frame: str) -> str | None:
         verdict = self.odom.accept(stamp_ns, pose)
         if verdict.refused is not None:
-            return self._refuse_odom(verdict.refused)
+            return self.refuse_odom(verdict.refused)
         self.odom_frame = self.odom_frame or frame
         if verdict.new_track is not None:
             self.tracks_restarted += 1
@@ -179,10 +175,7 @@ class InputGate:
         return None
 
     def refuse_odom(self, reason: str) -> str:
-        """Count and name odometry refused before it reached the gate (the node's frame checks)."""
-        return self._refuse_odom(reason)
-
-    def _refuse_odom(self, reason: str) -> str:
+        """Count and name refused odometry (also the node's frame checks, before the gate)."""
         self.odom_refused += 1
         self.faults.append(reason)
         return reason
@@ -193,7 +186,7 @@ class InputGate:
         deferred, self._deferred = sorted(self._deferred, key=lambda d: d[0]), []
         for stamp, pose in deferred:
             if stamp > now_ns + MAX_CLOCK_SKEW_NS:
-                self._refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
+                self.refuse_odom(f"odom dropped: stamp {(stamp - now_ns) * 1e-9:.3f} s in the future"
                                   f"{_clock_hint(stamp - now_ns)}")
             else:
                 self._accept_odom(stamp, pose, "")  # the frame was checked at arrival
@@ -271,7 +264,7 @@ class InputGate:
         first, last = (self._beam_pose(stamp + int(t * 1e9)) for t in (times.min(), times.max()))
         if first is None or last is None:
             return pose
-        moved, turned = float(np.hypot(*(last[:2] - first[:2]))), abs(_wrap(float(last[2] - first[2])))
+        moved, turned = float(np.hypot(*(last[:2] - first[:2]))), abs(wrap(float(last[2] - first[2])))
         segments = min(n, MAX_SEGMENTS, max(math.ceil(moved / DESKEW_STEP_M), math.ceil(turned / DESKEW_STEP_RAD), 1))
         if segments == 1:
             return pose
