@@ -322,8 +322,7 @@ class Navigator:
         self.goal_state.forget_sweep()
         self.map.clear()
         self.controller.reset()
-        self.recovery.reset()
-        self._still_since_ns = None  # the hold clock starts over too
+        self._reset_recovery()
         self.progress.reset()
 
     def warm_up(self) -> float:
@@ -355,8 +354,7 @@ class Navigator:
         change = self.goal_state.set(goal, yaw, nav.goal_tolerance, nav.goal_yaw_tolerance)
         if change == SAME:
             return
-        self.recovery.reset()
-        self._still_since_ns = None  # the hold clock starts over too
+        self._reset_recovery()
         self.progress.reset(new_goal=True)
         if change == NEW:
             self.controller.reset()
@@ -376,8 +374,7 @@ class Navigator:
         self.goal_state.restart()
         self.map.clear()
         self.controller.reset()
-        self.recovery.reset()
-        self._still_since_ns = None  # the hold clock starts over too
+        self._reset_recovery()
         self.progress.reset()
 
     # -- the cycle --------------------------------------------------------------------------------
@@ -453,7 +450,7 @@ class Navigator:
         if action is not None:
             if action.note:
                 self._faults.append(action.note)
-            if action.kind == "reverse" and action.note.startswith("recovery "):
+            if action.started:
                 self.recoveries[self.recovery.cause] += 1
             status = {"wait": NO_SOLUTION, "reverse": RECOVERING, "stuck": STUCK}[action.kind]
             return Cycle(now_ns, status, action.command, rollouts=plan.rollouts, best_cost=plan.cost,
@@ -469,6 +466,11 @@ class Navigator:
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                      pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                      no_progress=no_progress)
+
+    def _reset_recovery(self) -> None:
+        """A new goal or track: the recovery's attempts and the hold clock start over."""
+        self.recovery.reset()
+        self._still_since_ns = None
 
     def _track_standstill(self, now_ns: int, status: str, published: np.ndarray, monitor: bool) -> None:
         """The hold clock: cycles driving to the goal (or stuck) at a published speed below _HOLD_SPEED."""

@@ -61,6 +61,7 @@ class Action:
     kind: str  # "wait" (zero, still counting), "reverse" (command below), "stuck" (zero, hold)
     command: np.ndarray
     note: str = ""
+    started: bool = False  # this reverse begins an escape (counted per trigger by the navigator)
 
 
 def reverse_command(config: RecoveryConfig, vehicle: VehicleConfig) -> np.ndarray:
@@ -161,7 +162,7 @@ class Recovery:
         self.cause = cause
         self._reverse_until_ns = now_ns + int(config.reverse_s * _NS)
         return Action("reverse", command, f"recovery {self.attempts}/{config.attempts}: reversing "
-                                          f"{config.reverse_s:g} s at {-command[0]:g} m/s after {why}")
+                                          f"{config.reverse_s:g} s at {-command[0]:g} m/s after {why}", started=True)
 
 
 def _clear_behind(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle: VehicleConfig, dt: float,
