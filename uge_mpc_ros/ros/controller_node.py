@@ -115,6 +115,7 @@ class ControllerNode(LifecycleNode):
         self._warned: dict[str, float] = {}  # warning kind -> when last logged
         self._window = SummaryWindow()
         self._subs: list = []
+        self._odom_sub = None  # also in _subs: its publishers are counted
         self.cycle_timer = None
         # Commands leave from the cycle and from the watchdog thread: one at a time.
         self._cmd_lock = threading.Lock()
@@ -191,9 +192,10 @@ class ControllerNode(LifecycleNode):
         self.navigator.set_estop(self.estop.active)
         warm = self.navigator.warm_up()
         self.footprint_pub.publish(footprint_msg(settings.vehicle, self.values["base_frame"]))
+        self._odom_sub = self._subscription(Odometry, "odom", self._on_odom, BEST_EFFORT10)
         self._subs = [
             self._subscription(LaserScan, "scan", self._on_scan, qos_profile_sensor_data),
-            self._subscription(Odometry, "odom", self._on_odom, BEST_EFFORT10),
+            self._odom_sub,
             self._subscription(PoseStamped, "goal_pose", self._on_goal, RELIABLE1),
         ]
         if self.goals.set_goal(goal):
@@ -255,7 +257,7 @@ class ControllerNode(LifecycleNode):
     def _drop_navigator(self) -> None:
         for sub in self._subs:
             self.destroy_subscription(sub)
-        self._subs = []
+        self._subs, self._odom_sub = [], None
         self.navigator = None
         self._last_level, self._last_message = WARN, "unconfigured"
 
@@ -385,12 +387,12 @@ class ControllerNode(LifecycleNode):
         (scan poses between the two), or, once farther apart than a jump, every other message
         refused. Nothing in a message names its publisher: warn by count."""
         now = time.monotonic()
-        if now - self._odom_pubs_checked < 1.0 or len(self._subs) < 2:
+        if now - self._odom_pubs_checked < 1.0 or self._odom_sub is None:
             return
         self._odom_pubs_checked = now
-        count = self._subs[1].get_publisher_count()
+        count = self._odom_sub.get_publisher_count()
         if count > 1:
-            self._warn(f"{self._subs[1].topic_name} has {count} publishers: their poses interleave (two estimators "
+            self._warn(f"{self._odom_sub.topic_name} has {count} publishers: their poses interleave (two estimators "
                        f"drift apart: a zig-zag track, or every other message refused as a jump); remap odom to "
                        f"one of them", every=10.0)
 
