@@ -85,7 +85,8 @@ def test_parameters_list_describe_set_and_refuse_over_services(launch, client, d
                       lambda: f"last speeds {[round(m.drive.speed, 2) for m in seen.drives[-20:]]}, "
                               f"statuses {[c['status'] for c in seen.cycles[-20:]]}")
     assert_running(lidar, ctrl)
-    # ... then a lower limit: accepted, and every command from the next cycle on obeys it.
+    # ... then a lower limit: accepted; the command in force ramps down to it at max_decel (a
+    # lowered limit is a ramp, not a 30 m/s^2 step: docs/reliability.md) and then obeys it.
     result = set_param(client, "vehicle.v_max", 1.0)
     assert result.successful, result.reason
     k = len(seen.cycles)  # the cycle in progress may still use the old limit: skip two
@@ -97,7 +98,12 @@ def test_parameters_list_describe_set_and_refuse_over_services(launch, client, d
     client.spin_until(lambda: len(seen.drives) >= 15 and sum(m.drive.speed > 0.2 for m in seen.drives) >= 3,
                       60.0, "15 commands, three of them above 0.2 m/s")
     speeds = [m.drive.speed for m in seen.drives]
-    assert max(speeds) <= 1.0 + 1e-6, (speeds, [c["status"] for c in seen.cycles[k:]])
+    over = next((i for i, v in enumerate(speeds) if v <= 1.0 + 1e-6), len(speeds))
+    why = (speeds, [c["status"] for c in seen.cycles[k:]])
+    assert over < len(speeds) and max(speeds[over:]) <= 1.0 + 1e-6, why  # under it for good
+    # above it only on the way down, by at least max_decel * 0.1 s (4 m/s^2) a command, so from
+    # 4 m/s at most 8 commands
+    assert over <= 8 and all(b <= max(a - 0.35, 1.0 + 1e-6) for a, b in zip(speeds[:over], speeds[1:over + 1])), why
 
     refused = {
         "uge.num_particles": (60, "exceeds sample_budget=512"),
