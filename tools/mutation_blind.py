@@ -24,6 +24,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
         # (tools/mutants_blind3.py), results in docs/results/mutation_blind3.json
     .venv/bin/python tools/mutation_blind.py --list blind4a ...  # the fourth round: core numerics
     .venv/bin/python tools/mutation_blind.py --list blind4b ...  # the fourth round: navigator path
+    .venv/bin/python tools/mutation_blind.py --list blind5a|blind5b ...  # the fifth round (session 9)
 """
 
 from __future__ import annotations
@@ -54,7 +55,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          "blind3": ("mutants_blind3", "mutation_blind3.json"),
          # the fourth round, written blind by two people at once: core numerics (a), navigator path (b)
          "blind4a": ("mutants_blind4a", "mutation_blind4a.json"),
-         "blind4b": ("mutants_blind4b", "mutation_blind4b.json")}
+         "blind4b": ("mutants_blind4b", "mutation_blind4b.json"),
+         "blind5a": ("mutants_blind5a", "mutation_blind5a.json"),
+         "blind5b": ("mutants_blind5b", "mutation_blind5b.json")}
 LIST_NAME = "blind"
 
 
@@ -298,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--list", choices=sorted(LISTS), default="blind",
                         help="mutant list: 'blind' (tools/mutants_blind.py, the default), 'blind2' "
                              "(tools/mutants_blind2.py -> docs/results/mutation_blind2.json), 'blind3', 'blind4a', "
-                             "'blind4b' (tools/mutants_NAME.py -> docs/results/mutation_NAME.json)")
+                             "'blind4b', 'blind5a', 'blind5b' (tools/mutants_NAME.py -> docs/results/mutation_NAME.json)")
     parser.add_argument("--only", nargs="*", help="mutant ids to run")
     parser.add_argument("--all", action="store_true", help="include the reserve mutants (RESERVE)")
     parser.add_argument("--resume", action="store_true", help="skip mutants already recorded (same old text)")
