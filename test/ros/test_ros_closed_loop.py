@@ -189,9 +189,14 @@ def test_dds_replay_publishes_the_recorded_values(run, client, domain_id, tmp_pa
     cmd = [sys.executable, "-m", "uge_mpc_ros.cli", "replay", str(run.bag), "--dds", "--start", start, "--duration", "3",
            "--wait", "15", "--domain-id", str(domain_id), "--topics", "/odom", "/scan", "/drive"]
     proc = subprocess.Popen(cmd, env=dds_env.child_env(domain_id), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    # of each topic (3 s at 10 Hz is 30): /odom and /drive are reliable; /scan is best effort (the
-    # sensor QoS), and under load this process lost 25 of 30: one is enough to compare values
-    enough = {"/odom": 20, "/drive": 20, "/scan": 1}
+    # /odom and /drive are reliable: every message of the window arrives (the window holds what the
+    # run recorded: 30 at 10 Hz, 15 in a CI run under load, so counted from the bag, less one for its
+    # edges); /scan is best effort (the sensor QoS), and under load this process lost 25 of 30: one
+    # is enough to compare values
+    lo = bag_start + int(float(start) * 1e9)
+    in_window = {t: sum(lo <= m.log_ns <= lo + 3_000_000_000 for m in read_messages(run.bag, [t])) for t in ("/odom", "/drive")}
+    assert min(in_window.values()) >= 6, f"the run recorded too little to replay: {in_window} in 3 s"
+    enough = {"/odom": in_window["/odom"] - 1, "/drive": in_window["/drive"] - 1, "/scan": 1}
     try:
         client.spin_until(lambda: proc.poll() is not None, 60.0, "the bag player to finish")
         # messages still in flight when the player exited: wait for them, not for a fixed time
