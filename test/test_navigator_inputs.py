@@ -304,7 +304,9 @@ def test_without_reverse_persistent_no_solution_is_stuck_at_zero(monkeypatch):
 def test_no_reversing_into_a_mapped_obstacle(monkeypatch):
     nav = stuck_nav(monkeypatch, v_min=-1.0, allow_reverse=True)
     behind = np.full(360, np.inf)
-    behind[:6] = behind[-6:] = 0.3  # a wall 0.3 m behind the LiDAR = 0.05 m behind the rear axle
+    # a wall 0.45 m behind the LiDAR = 0.05 m behind the rear bumper (0.3 m was inside the
+    # footprint: the truck's own body, ignored since the third review)
+    behind[:6] = behind[-6:] = 0.45
     cycles = run(nav, 100, 2500, behind)
     assert RECOVERING not in [c.status for c in cycles] and cycles[-1].status == STUCK
     assert "blocked" in cycles[-1].faults[-1]

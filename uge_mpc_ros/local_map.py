@@ -34,6 +34,11 @@ class LocalMapConfig:
         "evidence above which a cell is an obstacle", range=(-100.0, 100.0)))
     clear_on_no_return: bool = field(default=True, metadata=param(
         "a beam without return clears its ray up to range_max"))
+    # A LiDAR behind the rear axle, or one whose field of view takes in part of the truck (a cab,
+    # a roll cage), returns from its own body: mapped, they sat under the footprint, so every plan
+    # collided at t = 0 and the truck stood "stuck" for good. Nav2 clears the footprint for this.
+    ignore_footprint_returns: bool = field(default=True, metadata=param(
+        "a return inside the footprint rectangle (the vehicle's own body) is ignored: no mark, no clearing"))
     inflation: InflationConfig = field(default=InflationConfig(), metadata=group(""))
 
     def __post_init__(self) -> None:
@@ -63,6 +68,7 @@ class RollingCostmap:
     def __init__(self, config: LocalMapConfig = LocalMapConfig(), vehicle: VehicleConfig = VehicleConfig()) -> None:
         self.config = config
         self.footprint = CircleFootprint.covering(vehicle)
+        self._body = (vehicle.footprint_offset, vehicle.length / 2, vehicle.width / 2)  # centre x, half sides
         n = config.cells
         self.log_odds = np.zeros((n, n), dtype=np.float32)
         self.origin_cell = None  # (col, row) of the window's lower-left cell in the global cell lattice
@@ -146,6 +152,18 @@ class RollingCostmap:
         np.clip(self.log_odds, cfg.min_log_odds, cfg.max_log_odds, out=self.log_odds)
         self._cached = None
         return stats
+
+    def footprint_returns(self, ranges: np.ndarray, angle_min: float, angle_increment: float,
+                          mount: PlanarMount) -> np.ndarray:
+        """Beams whose return lies inside the footprint rectangle (bool, one per beam): the
+        vehicle's own body. The rectangle is fixed in the base frame, so no pose is needed."""
+        ranges = np.asarray(ranges, dtype=float).ravel()
+        centre, half_l, half_w = self._body
+        angles = mount.world_angles(0.0, angle_min + angle_increment * np.arange(ranges.size))
+        with np.errstate(invalid="ignore"):
+            bx = mount.x + ranges * np.cos(angles) - centre
+            by = mount.y + ranges * np.sin(angles)
+            return np.isfinite(ranges) & (np.abs(bx) < half_l) & (np.abs(by) < half_w)
 
     def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
         """Add ``amount`` once to every window cell touched by the points."""

@@ -11,6 +11,7 @@ allowance must not extend its own freshness), is what the staleness check reads.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Iterable
 
 import numpy as np
@@ -34,6 +35,8 @@ class ScanFusion:
         self.invalid_beams = 0  # NaN / negative / zero / below range_min values ignored
         self.blind_scans = 0  # refused: no return at all from a LiDAR that had near returns
         self._had_near: dict[str, bool] = {}  # scan frame -> its last fused scan had a near return
+        self.body_returns = 0  # returns inside the footprint, ignored (also counted in invalid_beams)
+        self._body_named: set[str] = set()  # scan frames whose body returns were reported
 
     def reset(self) -> None:
         """No scan fused yet (the clock jumped back)."""
@@ -45,6 +48,7 @@ class ScanFusion:
         with their own mount or ``mount``; returns how many taught the map something."""
         fused = 0
         for stamp, scan, pose in scans:
+            scan = self._without_body(scan, local_map, scan.mount or mount)
             near, blind = self._returns(scan, local_map)
             if blind:
                 self.blind_scans += 1
@@ -68,6 +72,28 @@ class ScanFusion:
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
             fused += 1
         return fused
+
+    def _without_body(self, scan, local_map: RollingCostmap, mount: PlanarMount):
+        """``scan`` with the returns from inside the footprint made invalid (NaN), reported once
+        per LiDAR frame; unchanged when ``local_map.ignore_footprint_returns`` is off."""
+        if not local_map.config.ignore_footprint_returns:
+            return scan
+        try:
+            ranges = np.asarray(scan.ranges, dtype=float).ravel()
+            body = local_map.footprint_returns(ranges, scan.angle_min, scan.angle_increment, mount)
+            body &= _classes(ranges, scan.range_min, scan.range_max)[0]  # returns only: the rest is invalid anyway
+        except (TypeError, ValueError):  # a malformed header: the map refuses it with its reason
+            return scan
+        count = int(body.sum())
+        if not count:
+            return scan
+        self.body_returns += count
+        if scan.frame not in self._body_named:
+            self._body_named.add(scan.frame)
+            self.faults.append(f"scan {scan.frame or '(no frame)'}: {count} of {body.size} beams return from inside "
+                               f"the footprint (the vehicle's own body, LiDAR at {mount.describe()}): ignored "
+                               f"(local_map.ignore_footprint_returns)")
+        return replace(scan, ranges=np.where(body, np.nan, ranges))
 
     def _returns(self, scan, local_map: RollingCostmap) -> tuple[bool, bool]:
         """Whether ``scan`` has a return nearer than range_max - BLIND_MARGIN_M, and whether it is

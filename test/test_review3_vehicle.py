@@ -1,0 +1,84 @@
+"""Third review, another truck: a LiDAR that sees the vehicle's own body (mounted behind the rear
+axle, or with a cab or roll cage in its field of view). ROS-free, through the Navigator."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from navigator_fixtures import MS, SMALL, scan
+from uge_mpc_ros.frames import PlanarMount
+from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+from uge_mpc_ros.navigator import DRIVING, NO_SOLUTION, STUCK, Navigator
+
+# The truck's footprint: x in [-0.15, 0.65] from the rear axle, y in [-0.25, 0.25].
+BEHIND_AXLE = -0.1  # LiDAR 0.1 m behind the rear axle, facing forward, 360 degrees
+
+
+def _drive(settings, ranges, cycles: int = 25):
+    nav = Navigator(settings)
+    nav.set_goal(np.array([6.0, 0.0]))
+    statuses = []
+    for k in range(cycles):
+        t = k * 100 * MS
+        nav.on_odom(t, np.zeros(3), "odom")
+        nav.on_scan(t, scan(ranges, frame="laser"))
+        out = nav.cycle(t + 10 * MS)
+        statuses.append((out.status, out.faults))
+    return nav, statuses
+
+
+def _behind_axle(ignore: bool = True):
+    return replace(SMALL, navigator=replace(SMALL.navigator, lidar_offset=BEHIND_AXLE),
+                   local_map=replace(SMALL.local_map, ignore_footprint_returns=ignore))
+
+
+def _own_cab() -> np.ndarray:
+    r = np.full(360, np.inf)
+    r[170:191] = 0.4  # the beams ahead (+-10 deg) end on the cab, 0.3 m ahead of the rear axle
+    return r
+
+
+def test_a_lidar_behind_the_axle_seeing_its_own_cab_still_drives():
+    """Before: the cab was mapped under the footprint, every plan collided at t = 0: no_solution,
+    then stuck for good (a forward-only truck). Now those returns are ignored, named once."""
+    nav, statuses = _drive(_behind_axle(), _own_cab())
+    assert all(s == DRIVING for s, _ in statuses[2:]), [s for s, _ in statuses]
+    assert not nav.map.occupied.any()  # nothing of the cab in the map
+    named = [f for _, faults in statuses for f in faults if "inside the footprint" in f]
+    assert len(named) == 1 and "21 of 360 beams" in named[0] and "laser" in named[0], named
+    assert nav.fusion.body_returns == 21 * 25
+    assert nav.invalid_beams == 21 * 25  # ignored beams: no mark, no clearing
+
+
+def test_with_the_filter_off_the_cab_is_an_obstacle_under_the_truck():
+    """What the parameter turns off: the old behaviour (for a footprint padded beyond the body)."""
+    _, statuses = _drive(_behind_axle(ignore=False), _own_cab())
+    assert statuses[-1][0] in (NO_SOLUTION, STUCK)
+
+
+def test_an_obstacle_just_beyond_the_bumper_is_still_mapped():
+    """Only returns inside the rectangle are ignored: 5 cm past the front bumper is an obstacle."""
+    r = np.full(360, np.inf)
+    r[170:191] = 0.8  # x = 0.7, the bumper is at 0.65
+    nav, _ = _drive(_behind_axle(), r, cycles=3)
+    assert nav.map.occupied.any()
+    assert nav.fusion.body_returns == 0
+
+
+def test_footprint_returns_follow_the_mount_yaw_and_mirroring():
+    m = RollingCostmap(LocalMapConfig())  # the default truck
+    inc = math.pi / 2
+    ranges = np.array([0.1, 0.1, 0.1, 0.1])  # beams at -90, 0, 90, 180 deg in the sensor frame
+    left_of_centre = PlanarMount(x=0.25, y=0.2)  # 0.05 m inside the left side
+    got = m.footprint_returns(ranges, -math.pi / 2, inc, left_of_centre)
+    assert got.tolist() == [True, True, False, True]  # the beam to the left leaves the body (y = 0.3)
+    mirrored = PlanarMount(x=0.25, y=0.2, mirrored=True)  # upside down: sensor +90 deg is base -90 deg
+    assert m.footprint_returns(ranges, -math.pi / 2, inc, mirrored).tolist() == [False, True, True, True]
+    # facing backwards at the front bumper: a beam straight "ahead" of the sensor runs into the body
+    rear_facing = PlanarMount(x=0.6, yaw=math.pi)
+    assert m.footprint_returns(np.array([0.3, np.inf, np.nan]), 0.0, 0.1, rear_facing).tolist() == [True, False, False]
+    front_facing = PlanarMount(x=0.6)
+    assert not m.footprint_returns(np.array([0.3]), 0.0, 0.1, front_facing).any()
