@@ -158,6 +158,30 @@ class World:
             },
         }
 
+    def start_problem(self, vehicle: VehicleConfig) -> str | None:
+        """Why ``vehicle`` cannot start here (its footprint at the start touches an obstacle or
+        a wall), or None. The file only checks the start point: the footprint depends on the
+        vehicle, and a run that starts in contact is a collision at t = 0, whatever the method."""
+        if not bool(self.footprint_collides(self.start, vehicle)):
+            return None
+        x, y, th = (float(v) for v in self.start)
+        return (f"{self.source or self.name}: start: the footprint ({vehicle.length:g} x {vehicle.width:g} m, "
+                f"centre {vehicle.footprint_offset:g} m ahead of the rear axle) at ({x:g}, {y:g}, {th:g} rad) "
+                f"touches an obstacle or the bounds: every run would be a collision at t = 0")
+
+    def goal_problem(self, goal: Any) -> str | None:
+        """Why ``goal`` (x, y) cannot be a goal of this world (outside the bounds, inside an
+        obstacle, not finite), or None; the world file's own goals are checked on loading."""
+        gx, gy = (float(v) for v in goal)
+        where = f"goal ({gx:g}, {gy:g})"
+        if not (math.isfinite(gx) and math.isfinite(gy)):
+            return f"{where} is not finite"
+        if not self.inside_bounds(gx, gy):
+            return f"{where} is outside the bounds {list(self.bounds)} of {self.name}"
+        if self.is_occupied_xy(gx, gy):
+            return f"{where} is inside an obstacle of {self.name}"
+        return None
+
     # ------------------------------------------------------------------ point queries
     @property
     def polygon_union(self) -> Any:

@@ -29,6 +29,7 @@ def world_entries(worlds: Iterable[str | Path]) -> list[tuple[Path, str | None]]
     column), None for a world given alone. World names identify trials: two files of one ``name:``
     are refused.
     """
+    from ..dynamics import VehicleConfig
     from ..world import World, WorldError, resolve_world_path
 
     entries: list[tuple[Path, str | None]] = []
@@ -44,7 +45,11 @@ def world_entries(worlds: Iterable[str | Path]) -> list[tuple[Path, str | None]]
     seen: dict[str, Path] = {}
     out: dict[Path, str | None] = {}
     for path, world_set in entries:
-        name = World.load(path).name
+        world = World.load(path)
+        name = world.name
+        problem = world.start_problem(VehicleConfig())  # the benchmarks' truck (its geometry)
+        if problem:
+            raise WorldError(problem)
         if name in seen and seen[name].resolve() != path.resolve():
             raise WorldError(f"{path}: world name {name!r} is also the name of {seen[name]} "
                              "(trials are keyed by world name)")

@@ -31,10 +31,14 @@ def run(args: argparse.Namespace) -> int:
     _threads.apply(args)
     world = World.load(resolve_world_path(args.world))
     vehicle = TO_VEHICLE
+    goal = np.asarray(args.goal, float)
+    problem = world.goal_problem(goal) or world.start_problem(vehicle)
+    if problem:  # before: optimised anyway, "did not reach" after every iteration
+        goals = ", ".join(f"({g[0]:g}, {g[1]:g})" for g in world.goals)
+        raise ValueError(f"{problem} (the world's goals: {goals}; --goal X Y)")
     costmap = Costmap.from_world(world, vehicle)
     controller = make_controller(args.method, vehicle, CostConfig(lambda_obs=50.0),
                                  sample_budget=args.budget, seed=args.seed, **TO_SETTINGS)
-    goal = np.asarray(args.goal, float)
     result = optimise_to_goal(controller, costmap, world.start, goal, args.max_iters, keep_history=True)
     verdict = "reached" if result.success else "did not reach"
     print(f"{args.method} {verdict} goal ({goal[0]:g}, {goal[1]:g}) in {world.name}: "

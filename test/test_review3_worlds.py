@@ -1,0 +1,73 @@
+"""Third review, offline evaluation: a lab's own world files in ``bench mpc``, ``bench to``,
+``tune`` (all through ``runner.world_entries``) and ``trajopt``. The world file checks the start
+point; the truck's footprint at the start, and a ``--goal`` given on the command line, were not
+checked: the runs were scored as collisions / failures of the methods."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from uge_mpc_ros.bench.runner import world_entries
+from uge_mpc_ros.cli import main
+from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.world import World, WorldError
+
+WORLD = """name: {name}
+bounds: [0.0, 0.0, 10.0, 10.0]
+start: [{sx}, 5.0, 0.0]
+goals: [[8.0, 5.0]]
+obstacles:
+  circles: [[{cx}, 5.0, 0.2]]
+  polygons:
+    - [[4, 8], [4, 9], [6, 9], [6, 8], [4, 8]]   # clockwise, first point repeated: fine
+"""
+
+
+def _world(tmp_path, name="lab", sx=2.0, cx=5.0):
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(WORLD.format(name=name, sx=sx, cx=cx))
+    return path
+
+
+def test_a_start_whose_footprint_touches_an_obstacle_is_refused_before_any_run(tmp_path, capsys):
+    """The circle is 0.6 m ahead of the start point (outside it), inside the footprint's front
+    (0.65 m): before, every trial of every method was a 'collision' at t = 0 in the table."""
+    path = _world(tmp_path, sx=2.0, cx=2.6)
+    assert not World.load(path).is_occupied_xy(2.0, 5.0)  # the file's own check passes
+    with pytest.raises(WorldError, match=r"lab.yaml: start: the footprint .* touches an obstacle"):
+        world_entries([str(path)])
+    out = tmp_path / "out"
+    assert main(["bench", "mpc", "--worlds", str(tmp_path), "--methods", "mppi", "--runs", "1", "--budget", "32",
+                 "--jobs", "1", "--time-limit", "0.5", "--no-figures", "--out", str(out)]) == 2
+    assert "every run would be a collision at t = 0" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_start_against_the_bounds_is_refused_and_a_clear_one_accepted(tmp_path):
+    wall = _world(tmp_path, "wall", sx=0.1)  # the rear of the footprint is 0.05 m beyond xmin
+    assert "touches an obstacle or the bounds" in World.load(wall).start_problem(VehicleConfig())
+    fine = _world(tmp_path, "fine", sx=2.0, cx=5.0)
+    assert World.load(fine).start_problem(VehicleConfig()) is None
+    assert [p.name for p, _ in world_entries([str(fine)])] == ["fine.yaml"]
+
+
+def test_trajopt_refuses_a_goal_outside_the_world_or_in_an_obstacle(tmp_path, capsys):
+    """The default --goal is to_open's (-6, 0): in another world it lay outside the bounds, and
+    trajopt optimised towards it for every iteration, then said 'did not reach' (exit 1)."""
+    path = _world(tmp_path)
+    png = tmp_path / "t.png"
+    common = ["--world", str(path), "--method", "mppi", "--budget", "32", "--max-iters", "1", "--out", str(png)]
+    assert main(["trajopt", *common]) == 2
+    err = capsys.readouterr().err
+    assert "goal (-6, 0) is outside the bounds [0.0, 0.0, 10.0, 10.0] of lab" in err and "(8, 5)" in err, err
+    assert main(["trajopt", *common, "--goal", "5", "8.5"]) == 2
+    assert "goal (5, 8.5) is inside an obstacle of lab" in capsys.readouterr().err
+    assert not png.exists()
+
+
+def test_goal_problem_names_non_finite_goals():
+    world = World.from_dict({"name": "w", "bounds": [0, 0, 10, 10], "start": [1, 1, 0], "goals": [[9, 9]]})
+    assert "not finite" in world.goal_problem((math.nan, 1.0))
+    assert world.goal_problem((9.0, 9.0)) is None
