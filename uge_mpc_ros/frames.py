@@ -135,6 +135,24 @@ def planar_mount(transform: Transform, max_tilt: float = MAX_TILT) -> PlanarMoun
     return PlanarMount(float(transform.translation[0]), float(transform.translation[1]), yaw, mirrored=up < 0)
 
 
+def lidar_mount(tree: "TransformTree", base_frame: str, laser_frame: str) -> tuple[PlanarMount | None, str, bool]:
+    """The LiDAR's planar mount in ``base_frame`` from the tree: (mount, "", False); (None, why,
+    False) when the tree has no transform for it (the lidar_* parameters stand in); (None, why,
+    True) when it has one that cannot be used, a tilted scan plane. Such scans are refused: the
+    parameters would fuse them from where TF says the LiDAR is not (a rear LiDAR facing back,
+    pitched 3 deg, was fused as a forward one: the wall behind mapped ahead). Node and replay."""
+    if not laser_frame:
+        return None, "the scans have no header.frame_id", False
+    try:
+        transform = tree.lookup(base_frame, laser_frame)
+    except FrameError as exc:
+        return None, str(exc), False
+    try:
+        return planar_mount(transform), "", False
+    except FrameError as exc:
+        return None, str(exc), True
+
+
 def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,
                       pose: np.ndarray) -> tuple[np.ndarray | None, str]:
     """The planar pose of ``base_frame`` from the pose (x, y, yaw) of ``child_frame``, another

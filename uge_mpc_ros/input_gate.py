@@ -55,6 +55,8 @@ class Scan:
     # 0: an instantaneous scan (simulators), fused from the pose at its stamp.
     time_increment: float = 0.0
     frame: str = ""  # header.frame_id (each LiDAR's mount is tracked by its frame)
+    # TF gives this LiDAR's mount but it cannot be used (frames.lidar_mount): the scan is refused
+    mount_problem: str = ""
 
     def beam_times(self) -> np.ndarray:
         """Seconds after the stamp at which each entry of ``ranges`` was measured."""
@@ -289,6 +291,8 @@ class InputGate:
 
     def scan_problem(self, stamp: int, scan: Scan, now_ns: int) -> str | None:
         """Why a scan's header or stamp is unusable at ``now_ns`` (None: it is usable)."""
+        if scan.mount_problem:
+            return f"scan refused: {scan.mount_problem}"
         n = np.asarray(scan.ranges).size
         if n == 0:
             return "scan refused: empty ranges"

@@ -40,6 +40,7 @@ class Spec:
     laser_frame: str = "laser"
     mount: tuple[float, float, float, bool] = (0.3, 0.1, 0.0, False)  # x, y, yaw, upside down
     mount_topic: str | None = "/tf_static"  # "/tf": republished with every scan; None: absent
+    mount_pitch: float = 0.0  # rad, in the TF only (the scans are raycast level)
     beams: int = 360
     reverse: bool = False  # angle_increment < 0 (beams listed clockwise)
     range_min: float = 0.1
@@ -199,7 +200,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
     out = _Out(path, spec.fmt, spec.compression)
     tf_type = spec.tf_type if out.ros1 else "tf2_msgs/msg/TFMessage"
     mx, my, myaw, upside = spec.mount
-    mount_q = quaternion_of(roll=math.pi if upside else 0.0, yaw=myaw)
+    mount_q = quaternion_of(roll=math.pi if upside else 0.0, pitch=spec.mount_pitch, yaw=myaw)
     lat = 5_000_000  # the recorder got each message 5 ms after its stamp
 
     def stamp(t: float, odom_tf: bool = False) -> int:

@@ -50,12 +50,13 @@ def test_the_mount_is_logged_once_and_again_when_it_changes():
     assert len(node.log.lines) == 2 and "upside down" in node.log.lines[1][1]
 
 
-def test_a_tilted_or_invalid_mount_falls_back_with_the_reason():
+def test_a_tilted_or_invalid_mount_is_not_used_with_the_reason():
     node = _Node()
     tf = TfListener(node, "base_link")
     _static(tf, transform_msg("base_link", "laser", (0.1, 0.0, 0.3), quaternion_of(pitch=0.3), 0))
     assert tf.scan_mount("laser") == (None, False)
     assert "tilted by 17.2 deg" in node.log.lines[-1][1]
+    assert "tilted by 17.2 deg" in tf.mount_problem("laser")  # its scans are refused (test_review3_mount.py)
     _static(tf, transform_msg("base_link", "cam", (0, 0, 0), (0.0, 0.0, 0.0, 3.0), 0))
     assert tf.refused == 1 and "norm 3.0000" in node.log.lines[-1][1]
     assert tf.scan_mount("") == (None, False)  # no frame in the scans: the same parameters, said once

@@ -353,7 +353,8 @@ class ControllerNode(LifecycleNode):
         mount, changed = self.tf.scan_mount(msg.header.frame_id, self.navigator.settings.navigator.lidar_mount)
         if changed:
             self.navigator.map.clear()  # what was fused with the previous mount is void
-        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"], self.values["scan_time_reversed"]), mount=mount)
+        scan = replace(cv.scan_of_msg(msg, self.values["scan_deskew"], self.values["scan_time_reversed"]), mount=mount,
+                       mount_problem=self.tf.mount_problem(msg.header.frame_id))
         self.navigator.on_scan(cv.stamp_ns(msg.header.stamp), scan)  # checked at the cycle
 
     def _on_odom(self, msg: Odometry) -> None:

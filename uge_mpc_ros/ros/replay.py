@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from ..costmap import Costmap
-from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, planar_mount
+from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, lidar_mount
 from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, NavigatorConfig, Scan
 from . import conversions as cv
@@ -309,8 +309,8 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     # recorded on sim time has stamps far from its log times)
     delays = [log_ns - p[0] for log_ns, _, kind, p in events if kind == "scan"]
     delay = delays[0] if delays else 0
-    mounts: dict[tuple[str, int], tuple[PlanarMount | None, str | None]] = {}
-    without, changes, previous = {}, 0, ...
+    mounts: dict[tuple[str, int], tuple[PlanarMount | None, str, bool]] = {}
+    without, refused_mounts, changes, previous = {}, {}, 0, ...
     last_tf: dict[str, int] = {}
     odom_refused: dict[str, int] = {}
     anchor: tuple[str, float, float] | None = None  # a goal sent in another frame: it follows that frame (as on the node)
@@ -348,13 +348,14 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
             key = (frame, tree.version)
             if key not in mounts:
                 mounts[key] = _mount(tree, data.base_frame, frame)
-            mount, why = mounts[key]
+            mount, why, unusable = mounts[key]
             if mount is None:
-                without.setdefault(frame, why)
+                (refused_mounts if unusable else without).setdefault(frame, why)
             if previous is not ... and mount != previous:
                 changes += 1
             previous = mount
-            data.scans.append((ns, replace(scan, mount=mount, frame=frame)))
+            problem = f"LiDAR mount {data.base_frame!r} -> {frame!r} from TF refused ({why})" if unusable else ""
+            data.scans.append((ns, replace(scan, mount=mount, frame=frame, mount_problem=problem)))
         else:
             goal, frame = payload
             frame = frame.lstrip("/")
@@ -380,6 +381,9 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     for frame, why in without.items():
         data.notes.append(f"LiDAR mount {data.base_frame!r} -> {frame!r} not from TF ({why}): "
                           f"the lidar_* parameters are used (--set lidar_offset:=..., lidar_y, lidar_yaw, lidar_upside_down)")
+    for frame, why in refused_mounts.items():
+        data.notes.append(f"LiDAR mount {data.base_frame!r} -> {frame!r} from TF refused ({why}): its scans are "
+                          f"refused, as on the node (the lidar_* parameters stand in only for a LiDAR without TF)")
     if changes:
         data.notes.append(f"the LiDAR mount changes {changes} times in TF: the map is cleared at each change, as on the node")
     found = {m.describe() for _, s in data.scans if (m := s.mount) is not None}
@@ -527,14 +531,9 @@ def _grid(data: BagData, step: int, gap: int) -> list[int]:
     return sorted(set(out))
 
 
-def _mount(tree: TransformTree, base: str, frame: str) -> tuple[PlanarMount | None, str | None]:
-    """The scan frame's planar mount in ``base`` (None and why: the lidar_* parameters)."""
-    if not frame:
-        return None, "the scans have no header.frame_id"
-    try:
-        return planar_mount(tree.lookup(base, frame)), None
-    except FrameError as exc:
-        return None, str(exc)
+def _mount(tree: TransformTree, base: str, frame: str) -> tuple[PlanarMount | None, str, bool]:
+    """The scan frame's planar mount in ``base``, as on the node (``frames.lidar_mount``)."""
+    return lidar_mount(tree, base, frame)
 
 
 def _goal_at(values: dict, data: BagData, ns: int) -> np.ndarray | None:

@@ -24,7 +24,7 @@ from geometry_msgs.msg import TransformStamped
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
 
-from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, planar_mount
+from ..frames import FrameError, PlanarMount, TransformTree, base_pose_through, lidar_mount
 from .conversions import stamp_ns, to_stamp
 
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
@@ -52,7 +52,7 @@ class TfListener:
         self.warn_every = warn_every
         self.refused = 0  # transforms refused (invalid, loop, re-parented)
         self._warned: dict[str, float] = {}
-        self._mounts: dict[str, tuple[int, PlanarMount | None, str]] = {}  # frame -> (tree version, mount, note)
+        self._mounts: dict[str, tuple[int, PlanarMount | None, str, str]] = {}  # frame -> (version, mount, note, problem)
         self._last: dict[str, tuple[PlanarMount | None, str]] = {}  # frame -> (mount in effect, note logged)
         node.create_subscription(TFMessage, "/tf", lambda m: self._on_tf(m, False), TF_QOS)
         node.create_subscription(TFMessage, "/tf_static", lambda m: self._on_tf(m, True), TF_STATIC_QOS)
@@ -84,7 +84,7 @@ class TfListener:
         if cached is None or cached[0] != self.tree.version:
             cached = (self.tree.version, *self._resolve(laser_frame))
             self._mounts[laser_frame] = cached
-        _, mount, note = cached
+        _, mount, note, _problem = cached
         effective = mount if mount is not None else fallback
         # per frame: two LiDARs on one topic (front and rear) alternate frames, and each keeps
         # its own mount; only a change of one sensor's mount voids what it fused
@@ -98,15 +98,23 @@ class TfListener:
         self._last[laser_frame] = (effective, note)
         return mount, changed
 
-    def _resolve(self, laser_frame: str) -> tuple[PlanarMount | None, str]:
+    def mount_problem(self, laser_frame: str) -> str:
+        """Why this LiDAR's scans are refused ("" if they are not): TF gives its mount, tilted.
+        Valid after :meth:`scan_mount` for the same frame (it shares that cache)."""
+        cached = self._mounts.get(laser_frame)
+        return cached[3] if cached is not None else ""
+
+    def _resolve(self, laser_frame: str) -> tuple[PlanarMount | None, str, str]:
         if not laser_frame:
-            return None, "scans have no header.frame_id: LiDAR mount from the lidar_* parameters"
-        try:
-            mount = planar_mount(self.tree.lookup(self.base_frame, laser_frame))
-        except FrameError as exc:
-            return None, (f"LiDAR mount {self.base_frame!r} -> {laser_frame!r} not from TF ({exc}): "
-                          f"using the lidar_* parameters")
-        return mount, f"LiDAR mount from TF {self.base_frame!r} -> {laser_frame!r}: {mount.describe()}"
+            return None, "scans have no header.frame_id: LiDAR mount from the lidar_* parameters", ""
+        mount, why, refused = lidar_mount(self.tree, self.base_frame, laser_frame)
+        link = f"{self.base_frame!r} -> {laser_frame!r}"
+        if refused:
+            problem = f"LiDAR mount {link} from TF refused ({why}); not replaced by the lidar_* parameters"
+            return None, f"{problem}: its scans are refused", problem
+        if mount is None:
+            return None, f"LiDAR mount {link} not from TF ({why}): using the lidar_* parameters", ""
+        return mount, f"LiDAR mount from TF {link}: {mount.describe()}", ""
 
     def base_pose_of(self, child_frame: str, pose: np.ndarray) -> tuple[np.ndarray | None, str]:
         """The base frame's planar pose from the pose of ``child_frame`` (an odometry whose
