@@ -82,3 +82,31 @@ def test_footprint_returns_follow_the_mount_yaw_and_mirroring():
     assert m.footprint_returns(np.array([0.3, np.inf, np.nan]), 0.0, 0.1, rear_facing).tolist() == [True, False, False]
     front_facing = PlanarMount(x=0.6)
     assert not m.footprint_returns(np.array([0.3]), 0.0, 0.1, front_facing).any()
+
+
+def test_a_reversing_truck_arrives_slow_enough_to_stop_at_a_goal_behind():
+    """goal_approach capped only forward speeds: a truck that may reverse (v_min -2 m/s) backed
+    into a goal 4 m behind at -2 m/s and came to rest 0.32 m past it, outside goal_radius 0.25."""
+    from uge_mpc_ros.dynamics import BicycleModel
+
+    vehicle = replace(SMALL.vehicle, allow_reverse=True, v_min=-2.0)
+    nav = Navigator(replace(SMALL, vehicle=vehicle))
+    goal = np.array([-4.0, 0.0])
+    nav.set_goal(goal)
+    plant, pose, reached = BicycleModel(vehicle, 0.01), np.zeros(3), None
+    for k in range(60):
+        t = k * 100 * MS
+        nav.on_odom(t, pose.copy(), "odom")
+        nav.on_scan(t, scan())
+        out = nav.cycle(t + MS)
+        if out.status == DRIVING:
+            d = float(np.hypot(*(out.pose[:2] - goal)))
+            assert abs(out.requested[0]) <= math.sqrt(2 * vehicle.max_decel * d) + 1e-9, (k, out.requested, d)
+        elif out.status == "reached" and reached is None:
+            reached = k
+        for _ in range(10):  # the published command, held for the period
+            pose = plant.step(pose, out.command)
+        if reached is not None and k > reached + 10:
+            break
+    assert reached is not None and out.command[0] == 0.0
+    assert float(np.hypot(*(pose[:2] - goal))) < nav.settings.cost.goal_radius

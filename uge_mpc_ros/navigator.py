@@ -460,8 +460,10 @@ class Navigator:
         if nav.goal_approach and self.settings.vehicle.actuator_limits:
             # The cost stops counting at the goal region, so plans arrive at full speed; cap the
             # speed so that a stop at max_decel ends at the goal instead of metres past it.
+            # Backwards too (vehicle.allow_reverse): min() alone let a reversing truck arrive at full
+            # reverse speed and stop past the goal region.
             cap = math.sqrt(2.0 * self.settings.vehicle.max_decel * float(np.hypot(*(pose[:2] - self.goal))))
-            command = np.array([min(command[0], cap), command[1]])
+            command = np.array([min(max(command[0], -cap), cap), command[1]])
         return Cycle(now_ns, DRIVING, command, rollouts=plan.rollouts, best_cost=plan.cost,
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                      pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
