@@ -71,3 +71,21 @@ def test_goal_problem_names_non_finite_goals():
     world = World.from_dict({"name": "w", "bounds": [0, 0, 10, 10], "start": [1, 1, 0], "goals": [[9, 9]]})
     assert "not finite" in world.goal_problem((math.nan, 1.0))
     assert world.goal_problem((9.0, 9.0)) is None
+
+
+def test_replay_checks_its_world_before_replaying_and_writes_nothing(tmp_path, monkeypatch, capsys):
+    """A misspelt --world was found after the whole replay, leaving OUT/cycles.csv without a summary."""
+    import uge_mpc_ros.ros.replay as replay
+
+    calls = []
+    monkeypatch.setattr(replay, "replay_bag", lambda *a, **k: calls.append(a) or pytest.fail("replayed"))
+    bag = tmp_path / "bag"
+    bag.mkdir()
+    out = tmp_path / "out"
+    assert main(["replay", str(bag), "--world", "mpc_l", "--out", str(out)]) == 2
+    assert "mpc_l: no such file and no shipped world" in capsys.readouterr().err
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: bad\nbounds: [0, 0, 1]\nstart: [0.5, 0.5, 0]\ngoals: [[0.6, 0.6]]\n")
+    assert main(["replay", str(bag), "--world", str(bad), "--out", str(out)]) == 2
+    assert "bounds: expected a list of 4 numbers" in capsys.readouterr().err
+    assert not calls and not out.exists()

@@ -57,6 +57,11 @@ def offline(args: argparse.Namespace) -> int:
     goal = None if args.goal is None else np.asarray(args.goal, float)
     if goal is not None and not np.isfinite(goal).all():
         raise ValueError(f"--goal {args.goal[0]} {args.goal[1]}: must be finite")
+    world = None
+    if args.world:  # before the replay (minutes for a long log) and before anything is written
+        from ..world import World, resolve_world_path
+
+        world = World.load(resolve_world_path(args.world))
     inputs = Inputs(args.scan_topic, args.odom_topic, args.odom_frame, args.base_frame)
     result = replay_bag(args.bag, args.method, overrides, goal, args.rate, inputs=inputs)
     for note in result.notes:  # what replay chose or assumed about the bag
@@ -81,11 +86,6 @@ def offline(args: argparse.Namespace) -> int:
         writer.writeheader()
         writer.writerows(rows)
     summary = result.summary()
-    world = None
-    if args.world:
-        from ..world import World, resolve_world_path
-
-        world = World.load(resolve_world_path(args.world))
     figure = draw_replay(result, out / "replay.png", world)
     summary["figure"] = str(figure)
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
