@@ -89,3 +89,29 @@ def test_replay_checks_its_world_before_replaying_and_writes_nothing(tmp_path, m
     assert main(["replay", str(bag), "--world", str(bad), "--out", str(out)]) == 2
     assert "bounds: expected a list of 4 numbers" in capsys.readouterr().err
     assert not calls and not out.exists()
+
+
+BOXED = """name: boxed
+bounds: [0.0, 0.0, 10.0, 10.0]
+start: [1.0, 5.0, 0.0]
+goals: [[7.0, 5.0]]
+obstacles:
+  polygons:  # four walls round the goal: the goal point is free, nothing reaches it
+    - [[5, 3], [9, 3], [9, 3.3], [5, 3.3]]
+    - [[5, 6.7], [9, 6.7], [9, 7], [5, 7]]
+    - [[5, 3], [5.3, 3], [5.3, 7], [5, 7]]
+    - [[8.7, 3], [9, 3], [9, 7], [8.7, 7]]
+"""
+
+
+def test_bench_mpc_warns_of_a_world_without_a_feasible_path_before_scoring_it(tmp_path, capsys):
+    """The runs are still made (the search's "no path" is only as good as its lattice), but a
+    lab's 0/N is no longer silently the methods' failure."""
+    (tmp_path / "boxed.yaml").write_text(BOXED)
+    _world(tmp_path, "fine")
+    out = tmp_path / "out"
+    assert main(["bench", "mpc", "--worlds", str(tmp_path), "--methods", "mppi", "--runs", "1", "--budget", "32",
+                 "--jobs", "1", "--time-limit", "0.3", "--no-figures", "--out", str(out)]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
+    assert len(warnings) == 1 and "boxed" in warnings[0] and "finds no forward path" in warnings[0], warnings
+    assert (out / "results.json").exists()

@@ -11,6 +11,7 @@ the loop count (path_metrics.py).
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
@@ -236,7 +237,13 @@ def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fa
     from .tables import mpc_summary
 
     meta = {**config.meta(), **(run_meta or {})}
-    data = run_and_report(specs(config), run_trial, out_dir, KEY_FIELDS, meta, report, config.methods, jobs, resume,
+    todo = specs(config)
+    for name, file in sorted({(s["world"], s["world_file"]) for s in todo}):
+        if _reference(file) is None:  # a lab's own world: say so before its runs are scored as failures
+            print(f"bench mpc: warning: {name} ({file}): the feasibility search (world_check.py) finds no forward "
+                  f"path for the truck's footprint from the start to goal 0; every method may fail there, and its "
+                  f"SPL is undefined", file=sys.stderr)
+    data = run_and_report(todo, run_trial, out_dir, KEY_FIELDS, meta, report, config.methods, jobs, resume,
                           figures, desc="bench mpc",
                           compare_meta=("budget", "time_limit", "overrides", "actuator", "goal_distance", "lambda_u"))
     data["summary"] = summary_json(mpc_summary(data["trials"]))  # the table's figures, beside the trials
