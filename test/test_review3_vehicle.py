@@ -110,3 +110,45 @@ def test_a_reversing_truck_arrives_slow_enough_to_stop_at_a_goal_behind():
             break
     assert reached is not None and out.command[0] == 0.0
     assert float(np.hypot(*(pose[:2] - goal))) < nav.settings.cost.goal_radius
+
+
+def test_allow_reverse_with_v_min_zero_keeps_the_recovery_of_recovery_reverse():
+    """The vehicle file has recovery_reverse true and v_min 0.0; a team whose truck can reverse
+    sets allow_reverse true and leaves v_min. The recovery then asked -max(v_min, -speed) = 0:
+    'stuck ... reversing is not allowed (vehicle.allow_reverse and recovery_reverse are false)'
+    with both true, and the command stage and the simulated plant clipped any reverse to 0."""
+    from uge_mpc_ros.command_stage import CommandStage
+    from uge_mpc_ros.recovery import RecoveryConfig, reverse_command, reversing_vehicle
+    from uge_mpc_ros.sim.closed_loop import plant_vehicle
+
+    vehicle = replace(SMALL.vehicle, allow_reverse=True)  # v_min stays 0.0: the planner stays forward-only
+    assert vehicle.speed_low == 0.0
+    assert reverse_command(RecoveryConfig(speed=0.5, reverse=True), vehicle).tolist() == [-0.5, 0.0]
+    assert reverse_command(RecoveryConfig(speed=0.5), vehicle).tolist() == [0.0, 0.0]  # no way to reverse
+    assert reversing_vehicle(vehicle, 0.5).speed_low == -0.5 and plant_vehicle(vehicle).speed_low < 0.0
+    stage = CommandStage(vehicle, 0.1, 0.05, reverse_speed=0.5)
+    assert stage.shape(np.array([-0.5, 0.0]), recovering=True).command[0] < 0.0
+    # a vehicle that reverses in its plans (v_min < 0) is still bounded by v_min
+    may = replace(vehicle, v_min=-0.2)
+    assert reverse_command(RecoveryConfig(speed=0.5, reverse=True), may).tolist() == [-0.2, 0.0]
+    assert reversing_vehicle(may, 0.5) is may
+
+
+def test_a_truck_with_allow_reverse_and_v_min_zero_backs_out_of_no_solution(monkeypatch):
+    from uge_mpc_ros.navigator import RECOVERING
+
+    vehicle = replace(SMALL.vehicle, allow_reverse=True)
+    settings = replace(SMALL, vehicle=vehicle, navigator=replace(SMALL.navigator, recovery_reverse=True))
+    nav = Navigator(settings)
+    nav.set_goal(np.array([6.0, 0.0]))
+    monkeypatch.setattr(nav, "_no_solution", lambda plan, costmap: "no solution: test")
+    outs = []
+    for k in range(25):
+        t = k * 100 * MS
+        nav.on_odom(t, np.zeros(3), "odom")
+        nav.on_scan(t, scan())
+        outs.append(nav.cycle(t + 10 * MS))
+    recovering = [o for o in outs if o.status == RECOVERING]
+    assert recovering, [o.status for o in outs]
+    assert all(o.requested[0] == -settings.navigator.recovery_speed for o in recovering)
+    assert min(o.command[0] for o in recovering) < 0.0  # published backwards, not clipped to 0

@@ -10,7 +10,7 @@ back is free on the local map (the footprint along the whole way, not a point). 
   the plan asks less). The planner thinks such plans feasible, so a feasible plan does not end this
   escape: it runs its ``reverse_s`` unless the way back becomes blocked.
 
-Reversing needs ``vehicle.allow_reverse`` (then ``v_min`` bounds the speed) or, for a planner
+Reversing needs ``vehicle.allow_reverse`` with ``v_min`` < 0 (which then bounds the speed) or, for a planner
 that is forward-only, ``reverse`` (``recovery_reverse``): the escape alone may then command
 ``-speed``, as Nav2's BackUp reverses a robot whose planner never does. After ``attempts``
 escapes for the same goal, or when the way back is blocked, the status is ``stuck``: held at
@@ -67,15 +67,15 @@ class Action:
 def reverse_command(config: RecoveryConfig, vehicle: VehicleConfig) -> np.ndarray:
     """The escape's command: -speed (bounded by v_min when the vehicle may reverse), or zero
     when it may not and ``config.reverse`` is off."""
-    if vehicle.allow_reverse:
-        return np.array([max(-config.speed, min(vehicle.speed_low, 0.0)), 0.0])
+    if vehicle.speed_low < 0.0:  # allow_reverse with v_min < 0 (allow_reverse with v_min 0 plans forward only)
+        return np.array([max(-config.speed, vehicle.speed_low), 0.0])
     return np.array([-config.speed if config.reverse else 0.0, 0.0])
 
 
 def reversing_vehicle(vehicle: VehicleConfig, speed: float) -> VehicleConfig:
     """``vehicle`` with the range of a recovery that may reverse at ``speed`` although the
     vehicle may not (its rollouts would otherwise clip the reverse command to a standstill)."""
-    if vehicle.allow_reverse or speed <= 0.0:
+    if vehicle.speed_low < 0.0 or speed <= 0.0:  # it reverses itself (v_min bounds it), or need not
         return vehicle
     return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -float(speed)))
 
@@ -154,8 +154,8 @@ class Recovery:
             return Action("stuck", zero, f"stuck: {why} after {self.attempts} recoveries")
         command = reverse_command(config, vehicle)
         if command[0] >= 0.0:
-            return Action("stuck", zero, f"stuck: {why} and reversing is not allowed "
-                                         f"(vehicle.allow_reverse and recovery_reverse are false)")
+            return Action("stuck", zero, f"stuck: {why} and reversing is not allowed (recovery_reverse is false "
+                                         f"and vehicle.allow_reverse false or vehicle.v_min 0)")
         if not _clear_behind(pose, command, config.reverse_s, reversing_vehicle(vehicle, config.speed), dt, costmap):
             return Action("stuck", zero, f"stuck: {why} and the way back is blocked")
         self.attempts += 1

@@ -91,8 +91,9 @@ class SimResult:
 def plant_vehicle(vehicle: VehicleConfig) -> VehicleConfig:
     """The simulated truck's range: its ESC reverses (to -v_max) whatever the controller's
     ``allow_reverse`` says; what is commanded is the navigator's business (a forward-only
-    planner never commands reverse; a recovery with ``recovery_reverse`` may)."""
-    if vehicle.allow_reverse:
+    planner never commands reverse; a recovery with ``recovery_reverse`` may; allow_reverse with
+    v_min 0 plans forward only, so it counts as forward-only here)."""
+    if vehicle.speed_low < 0.0:
         return vehicle
     return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -vehicle.v_max))
 
