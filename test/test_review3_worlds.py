@@ -115,3 +115,15 @@ def test_bench_mpc_warns_of_a_world_without_a_feasible_path_before_scoring_it(tm
     warnings = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
     assert len(warnings) == 1 and "boxed" in warnings[0] and "finds no forward path" in warnings[0], warnings
     assert (out / "results.json").exists()
+
+
+def test_bench_to_refuses_a_goal_index_no_world_has(tmp_path, capsys):
+    """A lab's world with one goal and --goals 1 (counted from 1): no trial, exit 0, an empty table."""
+    path = _world(tmp_path)  # one goal: index 0
+    out = tmp_path / "out"
+    args = ["bench", "to", "--worlds", str(path), "--methods", "mppi", "--trials", "1", "--budget", "32",
+            "--max-iters", "1", "--jobs", "1", "--no-figures", "--out", str(out)]
+    assert main([*args, "--goals", "1"]) == 2
+    assert "--goals 1: no world has such a goal (0-based indices: lab 0-0)" in capsys.readouterr().err
+    assert not out.exists()
+    assert main([*args, "--goals", "0"]) == 0 and (out / "results.json").exists()

@@ -62,8 +62,13 @@ def specs(config: ToBenchConfig) -> list[dict]:
     out = []
     from .runner import world_entries
 
-    for path, world_set in world_entries(config.worlds):  # files, names or folders of world files
-        world = World.load(path)
+    entries = [(path, world_set, World.load(path)) for path, world_set in world_entries(config.worlds)]
+    most = max(len(w.goals) for _, _, w in entries)
+    unknown = sorted(g for g in set(config.goals) if not 0 <= g < most)
+    if unknown:  # before: no trial for them, exit 0 and an empty table
+        counts = ", ".join(f"{w.name} 0-{len(w.goals) - 1}" for _, _, w in entries)
+        raise ValueError(f"--goals {' '.join(map(str, unknown))}: no world has such a goal (0-based indices: {counts})")
+    for path, world_set, world in entries:
         for goal_index, goal in enumerate(world.goals):
             if config.goals and goal_index not in config.goals:
                 continue
