@@ -39,6 +39,15 @@ DELIBERATE: dict[tuple[str, str], str] = {
        for name in ("wheelbase", "length", "width", "footprint_offset")},
     **{("vehicle.footprint_offset", label): f"StartupError: VehicleConfig.footprint_offset={value} is invalid"
        for label, value in (("nan", "nan"), ("minus_inf", "-inf"))},
+    # A footprint that cannot start in mpc_1 (100 m long, wide, or 100 m ahead of the rear axle)
+    # was accepted and collided at once (third review: World.start_problem).
+    **{(f"vehicle.{name}", label): (
+        "StartupError: <root>/config/worlds/mpc_1.yaml: start: the footprint ("
+        + {"length": f"{value:g} x 0.5", "width": f"0.8 x {value:g}", "footprint_offset": "0.8 x 0.5"}[name]
+        + f" m, centre {value if name == 'footprint_offset' else 0.25:g} m ahead of the rear axle) at (2, 2, "
+          "1.5708 rad) touches an obstacle or the bounds: every run would be a collision at t = 0")
+       for name in ("length", "width", "footprint_offset")
+       for label, value in (("100", 100.0), ("100.5", 100.5), ("1000", 1000.0), ("1000.5", 1000.5), ("huge", 1e9))},
 }
 
 

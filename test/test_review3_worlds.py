@@ -127,3 +127,15 @@ def test_bench_to_refuses_a_goal_index_no_world_has(tmp_path, capsys):
     assert "--goals 1: no world has such a goal (0-based indices: lab 0-0)" in capsys.readouterr().err
     assert not out.exists()
     assert main([*args, "--goals", "0"]) == 0 and (out / "results.json").exists()
+
+
+def test_the_simulator_node_refuses_a_world_whose_start_collides(tmp_path):
+    """fake_lidar_node (and so `uge-mpc demo --world`) on such a world reported 'collided' at
+    once; now it cannot start, with the reason (exit 2 through the node's startup)."""
+    from uge_mpc_ros.sim.fake_lidar_config import setup
+
+    with pytest.raises(ValueError, match=r"lab.yaml: start: the footprint .* touches an obstacle"):
+        setup({"world": str(_world(tmp_path, sx=2.0, cx=2.6))})
+    with pytest.raises(ValueError, match="touches"):  # the plant's own footprint decides: a longer truck
+        setup({"world": str(_world(tmp_path, "long", sx=2.0, cx=3.1)), "vehicle.length": 1.6})
+    assert setup({"world": str(_world(tmp_path, "long2", sx=2.0, cx=3.1))}).world.name == "long2"

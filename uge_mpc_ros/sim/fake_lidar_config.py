@@ -145,4 +145,7 @@ def setup(values: Mapping[str, object]) -> FakeLidarSetup:
     plant = params.plant.config()
     if not 0 <= params.goal_index < len(world.goals):
         raise ValueError(f"goal_index={params.goal_index} but the world has {len(world.goals)} goal(s)")
+    problem = world.start_problem(vehicle)  # a lab's world: the truck would start in a collision
+    if problem:
+        raise ValueError(problem)
     return FakeLidarSetup(params, world, vehicle, lidar, plant, model)
