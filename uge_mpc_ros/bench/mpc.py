@@ -22,7 +22,7 @@ from ..controllers import METHODS
 from ..command_stage import command_figures
 from ..cost import CostConfig
 from ..dynamics import VehicleConfig
-from ..navigator import Navigator, NavigatorConfig
+from ..navigator import Navigator, NavigatorConfig, NavigatorSettings
 from ..param_meta import meta_of, with_settings
 from ..path_metrics import loop_count, path_length, shortest_reference, spl
 from ..plant import PlantConfig
@@ -42,12 +42,16 @@ ACTUATORS = ("truck", "ideal")
 # group's (NavigatorConfig), the names, types and ranges are the ProgressConfig fields' metadata,
 # so a new progress field is settable here without a change.
 _PROGRESS = meta_of(NavigatorConfig, "progress").prefix
+# --set vehicle.<field>=V changes the vehicle (another truck's geometry and limits: the planner's
+# model, the plant, the footprint checks and the SPL reference alike), names as the node's.
+_VEHICLE = meta_of(NavigatorSettings, "vehicle").prefix
 
 
 def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
-    """--set KEY=VALUE: (the controller settings, the navigator's ProgressConfig from progress.*)."""
+    """--set KEY=VALUE: (the controller settings, the navigator's ProgressConfig from progress.*);
+    vehicle.* goes to :func:`actuator_setup`."""
     overrides = overrides or {}
-    controller = {k: v for k, v in overrides.items() if not k.startswith(_PROGRESS)}
+    controller = {k: v for k, v in overrides.items() if not k.startswith((_PROGRESS, _VEHICLE))}
     progress = {k: v for k, v in overrides.items() if k.startswith(_PROGRESS)}
     try:
         return controller, with_settings(ProgressConfig(), progress, _PROGRESS)
@@ -55,12 +59,19 @@ def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
         raise ValueError(f"--set: {exc}") from None
 
 
-def actuator_setup(actuator: str) -> tuple[VehicleConfig, PlantConfig]:
+def actuator_setup(actuator: str, overrides: dict | None = None) -> tuple[VehicleConfig, PlantConfig]:
+    """(vehicle, plant) of ``actuator``, the vehicle with the ``vehicle.*`` keys of ``overrides``."""
     if actuator == "truck":
-        return VehicleConfig(), PlantConfig()
-    if actuator == "ideal":
-        return VehicleConfig(actuator_limits=False), PlantConfig.ideal()
-    raise ValueError(f"actuator={actuator!r}: choose one of {', '.join(ACTUATORS)}")
+        vehicle, plant = VehicleConfig(), PlantConfig()
+    elif actuator == "ideal":
+        vehicle, plant = VehicleConfig(actuator_limits=False), PlantConfig.ideal()
+    else:
+        raise ValueError(f"actuator={actuator!r}: choose one of {', '.join(ACTUATORS)}")
+    values = {k: v for k, v in (overrides or {}).items() if k.startswith(_VEHICLE)}
+    try:
+        return with_settings(vehicle, values, _VEHICLE), plant
+    except ValueError as exc:
+        raise ValueError(f"--set: {exc}") from None
 
 
 @dataclass(frozen=True)
@@ -79,7 +90,7 @@ class MpcBenchConfig:
     def __post_init__(self) -> None:
         if self.runs < 1:
             raise ValueError(f"runs ({self.runs}) must be >= 1")
-        actuator_setup(self.actuator)
+        actuator_setup(self.actuator, self.overrides)  # validates the vehicle.* settings
         CostConfig(goal_distance=self.goal_distance, lambda_u=self.lambda_u)  # validates them
         SimConfig(time_limit=self.time_limit)  # validates the time limit
         controller, _progress = split_overrides(self.overrides)  # validates the progress.* settings
@@ -97,8 +108,8 @@ class MpcBenchConfig:
             "inflation": sim.local_map.inflation.__dict__,
             "actuator": self.actuator,
             "goal_distance": self.goal_distance, "lambda_u": self.lambda_u,
-            "vehicle": actuator_setup(self.actuator)[0].__dict__,
-            "plant": actuator_setup(self.actuator)[1].__dict__,
+            "vehicle": actuator_setup(self.actuator, self.overrides)[0].__dict__,
+            "plant": actuator_setup(self.actuator, self.overrides)[1].__dict__,
             "overrides": self.overrides,
             "methods": {m: describe(m, self.budget, split_overrides(self.overrides)[0]) for m in self.methods},
             "progress": split_overrides(self.overrides)[1].__dict__,
@@ -110,7 +121,8 @@ def specs(config: MpcBenchConfig) -> list[dict]:
     from .runner import world_entries
 
     worlds = []
-    for path, world_set in world_entries(config.worlds):  # files, names or folders of world files
+    vehicle = actuator_setup(config.actuator, config.overrides)[0]
+    for path, world_set in world_entries(config.worlds, vehicle):  # files, names or folders of world files
         worlds.append((World.load(path).name, str(path.resolve()), {"world_set": world_set} if world_set else {}))
     return [{"method": method, "world": name, "world_file": file, "run": run, "seed": config.seed + run,
              "budget": config.budget, "time_limit": config.time_limit, "overrides": config.overrides,
@@ -125,14 +137,14 @@ def _world(world_file: str) -> World:
 
 
 @lru_cache(maxsize=16)
-def _reference(world_file: str, goal: int = 0) -> float | None:
-    """SPL's l: the feasibility search's shortest path (the truck's geometry; ~0.1-0.7 s a world)."""
-    return shortest_reference(_world(world_file), goal, VehicleConfig())
+def _reference(world_file: str, goal: int = 0, vehicle: VehicleConfig = VehicleConfig()) -> float | None:
+    """SPL's l: the feasibility search's shortest path (the vehicle's geometry; ~0.1-0.7 s a world)."""
+    return shortest_reference(_world(world_file), goal, vehicle)
 
 
 def trial_setup(spec: dict) -> tuple[Navigator, VehicleConfig, SimConfig]:
     """The navigator, plant geometry and simulator settings of one trial."""
-    vehicle, plant = actuator_setup(spec.get("actuator", "truck"))
+    vehicle, plant = actuator_setup(spec.get("actuator", "truck"), spec.get("overrides"))
     controller, progress = split_overrides(spec.get("overrides"))
     settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"], overrides=controller)
     sim = SimConfig(time_limit=spec["time_limit"], plant=plant)
@@ -151,7 +163,7 @@ def run_trial(spec: dict) -> dict:
         xy = np.vstack([xy, result.states[-1:, :2]])
     compute = result.compute_s
     driven = path_length(result.states)
-    shortest = _reference(spec["world_file"])
+    shortest = _reference(spec["world_file"], 0, vehicle)
     score = spl(result.success, driven, shortest)
     return {
         **{k: spec[k] for k in ("method", "world", "world_file", "run", "seed", "budget", "world_set") if k in spec},
@@ -238,8 +250,9 @@ def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fa
 
     meta = {**config.meta(), **(run_meta or {})}
     todo = specs(config)
+    vehicle = actuator_setup(config.actuator, config.overrides)[0]
     for name, file in sorted({(s["world"], s["world_file"]) for s in todo}):
-        if _reference(file) is None:  # a lab's own world: say so before its runs are scored as failures
+        if _reference(file, 0, vehicle) is None:  # a lab's own world: say so before its runs are scored as failures
             print(f"bench mpc: warning: {name} ({file}): the feasibility search (world_check.py) finds no forward "
                   f"path for the truck's footprint from the start to goal 0; every method may fail there, and its "
                   f"SPL is undefined", file=sys.stderr)

@@ -23,11 +23,11 @@ from . import backends
 RESULTS_FILE = "results.json"
 
 
-def world_entries(worlds: Iterable[str | Path]) -> list[tuple[Path, str | None]]:
+def world_entries(worlds: Iterable[str | Path], vehicle: "VehicleConfig | None" = None) -> list[tuple[Path, str | None]]:
     """The world files of ``--worlds`` (files, shipped names, or folders: every ``*.yaml``, sorted),
     each with its set: ``<folder name>/*`` for a folder's worlds (the tables pool a set into one
     column), None for a world given alone. World names identify trials: two files of one ``name:``
-    are refused.
+    are refused. ``vehicle``: whose footprint must fit at each start (default: the truck's).
     """
     from ..dynamics import VehicleConfig
     from ..world import World, WorldError, resolve_world_path
@@ -47,7 +47,7 @@ def world_entries(worlds: Iterable[str | Path]) -> list[tuple[Path, str | None]]
     for path, world_set in entries:
         world = World.load(path)
         name = world.name
-        problem = world.start_problem(VehicleConfig())  # the benchmarks' truck (its geometry)
+        problem = world.start_problem(vehicle or VehicleConfig())  # the benchmarks' truck (its geometry)
         if problem:
             raise WorldError(problem)
         if name in seen and seen[name].resolve() != path.resolve():
