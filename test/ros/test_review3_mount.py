@@ -14,6 +14,7 @@ from foreign_bags import Spec, bag_path, write_bag
 from tf2_msgs.msg import TFMessage
 
 from navigator_fixtures import MS, SMALL, scan
+from stub_node import StubNode
 from uge_mpc_ros.frames import TransformTree, lidar_mount, quaternion_of
 from uge_mpc_ros.input_gate import STALE_SCAN, WAITING
 from uge_mpc_ros.navigator import Navigator
@@ -21,28 +22,6 @@ from uge_mpc_ros.ros.replay import replay_bag
 from uge_mpc_ros.ros.tf_listener import TfListener, transform_msg
 
 REAR_PITCHED = dict(translation=(-0.3, 0.0, 0.4), quaternion=quaternion_of(pitch=math.radians(3.0), yaw=math.pi))
-
-
-class _Log:
-    def __init__(self):
-        self.lines: list[tuple[str, str]] = []
-
-    def info(self, text):
-        self.lines.append(("info", text))
-
-    def warning(self, text):
-        self.lines.append(("warning", text))
-
-
-class _Node:
-    def __init__(self):
-        self.log = _Log()
-
-    def create_subscription(self, *_args):
-        pass
-
-    def get_logger(self):
-        return self.log
 
 
 def test_lidar_mount_tells_a_missing_transform_from_an_unusable_one():
@@ -59,7 +38,7 @@ def test_lidar_mount_tells_a_missing_transform_from_an_unusable_one():
 
 
 def test_the_tf_listener_refuses_the_scans_of_a_tilted_mount_and_says_why():
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     tf._on_tf(TFMessage(transforms=[transform_msg("base_link", "laser", REAR_PITCHED["translation"],
                                                   REAR_PITCHED["quaternion"], 0)]), True)

@@ -3,33 +3,11 @@
 import math
 
 import numpy as np
+from stub_node import StubNode
 from tf2_msgs.msg import TFMessage
 
 from uge_mpc_ros.frames import PlanarMount, quaternion_of
 from uge_mpc_ros.ros.tf_listener import TfListener, transform_msg
-
-
-class _Log:
-    def __init__(self):
-        self.lines: list[tuple[str, str]] = []
-
-    def info(self, text):
-        self.lines.append(("info", text))
-
-    def warning(self, text):
-        self.lines.append(("warning", text))
-
-
-class _Node:
-    def __init__(self):
-        self.log = _Log()
-        self.topics = []
-
-    def create_subscription(self, _type, topic, callback, _qos):
-        self.topics.append(topic)
-
-    def get_logger(self):
-        return self.log
 
 
 def _static(listener, *transforms):
@@ -37,7 +15,7 @@ def _static(listener, *transforms):
 
 
 def test_the_mount_is_logged_once_and_again_when_it_changes():
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     assert node.topics == ["/tf", "/tf_static"]
     assert tf.scan_mount("laser") == (None, False)  # nothing published: the parameters
@@ -51,7 +29,7 @@ def test_the_mount_is_logged_once_and_again_when_it_changes():
 
 
 def test_a_tilted_or_invalid_mount_is_not_used_with_the_reason():
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     _static(tf, transform_msg("base_link", "laser", (0.1, 0.0, 0.3), quaternion_of(pitch=0.3), 0))
     assert tf.scan_mount("laser") == (None, False)
@@ -64,7 +42,7 @@ def test_a_tilted_or_invalid_mount_is_not_used_with_the_reason():
 
 
 def test_goals_are_converted_or_refused_with_a_throttled_reason():
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     assert tf.goal_in("odom", "", 1.0, 2.0) == (1.0, 2.0)
     assert tf.goal_in("odom", "odom", 1.0, 2.0) == (1.0, 2.0)
@@ -79,7 +57,7 @@ def test_goals_are_converted_or_refused_with_a_throttled_reason():
 
 
 def test_a_dynamic_transform_cannot_replace_the_static_mount():
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     _static(tf, transform_msg("base_link", "laser", (0.25, 0.0, 0.2), quaternion_of(), 0))
     tf._on_tf(TFMessage(transforms=[transform_msg("base_link", "laser", (5.0, 0.0, 0.0), quaternion_of(), 9)]), False)
@@ -103,7 +81,7 @@ def test_the_built_tf2_msgs_is_wire_compatible_with_jazzy():
 def test_the_map_is_void_only_when_the_mount_in_effect_changes():
     """TF arriving after the first scans with the same mount as the parameters: nothing to clear;
     with another mount: clear."""
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     params = PlanarMount(0.25)
     assert tf.scan_mount("laser", params) == (None, False)
@@ -117,7 +95,7 @@ def test_the_map_is_void_only_when_the_mount_in_effect_changes():
 def test_two_lidars_on_one_topic_keep_their_mounts_and_the_map():
     """Front and rear LiDAR publishing on one scan topic: the frames alternate. The mount in
     effect changed at every scan, so the node cleared its map at every scan (and logged it)."""
-    node = _Node()
+    node = StubNode()
     tf = TfListener(node, "base_link")
     _static(tf, transform_msg("base_link", "front", (0.6, 0.0, 0.2), quaternion_of(), 0),
             transform_msg("base_link", "rear", (-0.1, 0.0, 0.2), quaternion_of(yaw=math.pi), 0))
