@@ -92,3 +92,78 @@ class TestCoreBrakingReversing:
         ahead = float(costmap.footprint_cost(np.array([0.4, 0.0, 0.0])))
         assert behind > 0.1 and ahead == 0.0  # the oracle tells the two directions apart
         assert values[0].tolist() == pytest.approx([0.0, behind], abs=1e-12)
+
+
+class TestCoreBenchLambdaU:
+    """b5a_bench_mpc_lambda_u_dropped: --lambda-u reaches the trial's navigator and the controller
+    it runs, not only the spec and the meta."""
+
+    def test_the_trial_runs_with_the_configured_lambda_u(self):
+        from uge_mpc_ros.bench import mpc
+
+        config = mpc.MpcBenchConfig(worlds=("mpc_1",), methods=("mppi",), runs=1, budget=64, lambda_u=10.0)
+        navigator, _, _ = mpc.trial_setup(mpc.specs(config)[0])
+        assert navigator.settings.cost.lambda_u == 10.0
+        assert navigator.controller.cost_config.lambda_u == 10.0
+
+
+class TestCoreLoopCount:
+    """b5a_loops_last_pair: four segments, the last one crossing the second at (1, 1) (t = u = 1/2):
+    one crossing, found only if segment n-3 is tested against segment n-1."""
+
+    def test_a_crossing_of_the_last_segment_with_the_third_to_last_counts(self):
+        from uge_mpc_ros.path_metrics import loop_count
+
+        path = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0], [0.0, 1.0], [2.0, 1.0]])
+        assert loop_count(path, min_spacing=0.0) == 1
+        assert loop_count(path[::-1], min_spacing=0.0) == 1  # the same crossing driven the other way
+
+
+class TestCoreRasterCorner:
+    """b5a_raster_half_cell: a cell is occupied when an obstacle comes within half a cell *diagonal*
+    of its centre. A 5 mm disc on a cell corner is 0.0657 m from the four centres around it
+    (res 0.1: half diagonal 0.0707, half a cell 0.05): all four cells are marked, none is lost."""
+
+    def test_a_small_disc_on_a_cell_corner_marks_the_four_cells_around_it(self):
+        from uge_mpc_ros.costmap import rasterize
+
+        occupied, origin = rasterize((0.0, 0.0, 2.0, 2.0), np.array([[0.5, 0.5, 0.005]]), [], 0.1, margin=0.0)
+        assert origin.tolist() == [0.0, 0.0]
+        marked = np.argwhere(occupied)  # (row, col); no margin, so no cell lies outside the bounds
+        assert sorted(map(tuple, marked.tolist())) == [(4, 4), (4, 5), (5, 4), (5, 5)]
+
+
+class TestCoreCostToGoLookup:
+    """b5a_ctg_lookup_half_cell: the field's values are at the cell centres, so a state on a cell
+    centre reads that cell's value exactly (bilinear weights 1, 0), in x as in y."""
+
+    def test_a_cell_centre_reads_its_own_value(self):
+        from uge_mpc_ros import cost_to_go as ctg
+
+        occupied = np.zeros((40, 50), bool)
+        occupied[10:30, 20:22] = True  # a wall: the field is not linear across cells
+        costmap = Costmap(occupied, 0.1, (-1.0, 2.0), CircleFootprint((0.0,), 1e-3), outside_cost=0.0)
+        field = ctg.goal_field(costmap, np.array([2.0, 4.0]))
+        for row, col in [(5, 7), (20, 30), (33, 12)]:
+            x, y = -1.0 + (col + 0.5) * 0.1, 2.0 + (row + 0.5) * 0.1
+            assert float(field.distance(np.array([[x, y, 0.0]]))[0]) == pytest.approx(field.values[row, col],
+                                                                                    abs=1e-9)
+
+
+class TestCoreMinTurnRadius:
+    """b5a_dyn_min_turn_radius_sin: the rear axle at full lock runs on a circle of radius
+    L / tan(max_steer) (yaw rate v tan(delta) / L): a half turn of the bicycle model moves it
+    sideways by the diameter."""
+
+    def test_the_radius_is_that_of_the_bicycle_at_full_lock(self):
+        from uge_mpc_ros.dynamics import BicycleModel
+
+        vehicle = VehicleConfig()
+        model = BicycleModel(vehicle, 1e-4)
+        yaw_rate = 0.5 * np.tan(vehicle.max_steer) / vehicle.wheelbase
+        steps = int(round(np.pi / yaw_rate / 1e-4))
+        states = model.rollout_numpy(START, np.tile([0.5, vehicle.max_steer], (1, steps, 1)))
+        assert abs(states[0, -1, 2] - np.pi) < 1e-3  # a half turn
+        diameter = states[0, -1, 1]
+        assert vehicle.min_turn_radius == pytest.approx(diameter / 2, rel=1e-3)
+        assert vehicle.min_turn_radius == pytest.approx(0.5 / np.tan(np.radians(30.0)), rel=1e-12)
