@@ -167,3 +167,23 @@ class TestCoreMinTurnRadius:
         diameter = states[0, -1, 1]
         assert vehicle.min_turn_radius == pytest.approx(diameter / 2, rel=1e-3)
         assert vehicle.min_turn_radius == pytest.approx(0.5 / np.tan(np.radians(30.0)), rel=1e-12)
+
+
+class TestCoreMogRangeCover:
+    """b5a_mog_grid_floor: the default 16 components are the warm start and 15 constant controls on
+    a grid of 2 speeds (v_max / 2, v_max) x 8 steering angles from full left to full right (16
+    points, one dropped by the even spread: index 7 of round(linspace(0, 15, 15))). Every initial
+    component differs: two equal ones would get equal updates in expectation."""
+
+    def test_sixteen_components_are_fifteen_distinct_grid_points(self):
+        from uge_mpc_ros.controllers.mog_mppi import cover_range
+
+        vehicle = VehicleConfig(actuator_limits=False)
+        ctrl = make_controller("mog_mppi", vehicle, horizon=5)
+        out = cover_range(ctrl, np.tile([1.0, 0.05], (5, 1)), 16)
+        firsts = out[1:, 0]
+        assert len({tuple(p) for p in firsts.tolist()}) == 15
+        steers = np.linspace(-vehicle.max_steer, vehicle.max_steer, 8)
+        grid = [(v, s) for v in (2.0, 4.0) for s in steers]
+        expected = [grid[k] for k in range(16) if k != 7]
+        np.testing.assert_allclose(firsts, expected, rtol=0, atol=1e-12)
