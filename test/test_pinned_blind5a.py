@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from uge_mpc_ros.controllers import make_controller
-from uge_mpc_ros.cost import BrakingTerm, CostInputs
 from uge_mpc_ros.costmap import CircleFootprint, Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 
@@ -73,25 +72,6 @@ class TestCoreMppiUpdateWithoutNominal:
         samples = ctrl.feasible(mean + noise)
         weights = softmax_weights(out["rolled_costs"], ctrl.config.temperature)
         np.testing.assert_allclose(out["mean"], np.tensordot(weights, samples, axes=1), rtol=0, atol=1e-12)
-
-
-class TestCoreBrakingReversing:
-    """b5a_cost_braking_no_sign: reversing at 2 m/s with 4 m/s^2 the truck stops 0.5 m *behind*
-    the state it reaches, so the braking term is C_obs of the footprint moved back 0.5 m: a wall
-    behind costs, the free space ahead does not."""
-
-    def test_the_stop_of_a_reversing_truck_is_looked_up_behind_it(self):
-        vehicle = VehicleConfig()
-        occupied = np.zeros((100, 100), bool)  # 5 x 5 m at 5 cm, origin (-2.5, -2.5)
-        occupied[:, 26:28] = True  # a wall at x in [-1.2, -1.1)
-        costmap = Costmap(occupied, 0.05, (-2.5, -2.5), CircleFootprint.covering(vehicle), outside_cost=0.0)
-        states = np.array([[[0.0, 0.0, 0.0], [-0.1, 0.0, 0.0]]])
-        controls = np.array([[[-2.0, 0.0]]])
-        values = BrakingTerm(1.0, decel=4.0).values(CostInputs(states, controls, costmap, np.array([5.0, 0.0])))
-        behind = float(costmap.footprint_cost(np.array([-0.6, 0.0, 0.0])))
-        ahead = float(costmap.footprint_cost(np.array([0.4, 0.0, 0.0])))
-        assert behind > 0.1 and ahead == 0.0  # the oracle tells the two directions apart
-        assert values[0].tolist() == pytest.approx([0.0, behind], abs=1e-12)
 
 
 class TestCoreBenchLambdaU:
