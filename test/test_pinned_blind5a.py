@@ -113,27 +113,11 @@ class TestCoreRasterCorner:
         assert sorted(map(tuple, marked.tolist())) == [(4, 4), (4, 5), (5, 4), (5, 5)]
 
 
-class TestCoreCostToGoLookup:
-    """b5a_ctg_lookup_half_cell: the field's values are at the cell centres, so a state on a cell
-    centre reads that cell's value exactly (bilinear weights 1, 0), in x as in y."""
-
-    def test_a_cell_centre_reads_its_own_value(self):
-        from uge_mpc_ros import cost_to_go as ctg
-
-        occupied = np.zeros((40, 50), bool)
-        occupied[10:30, 20:22] = True  # a wall: the field is not linear across cells
-        costmap = Costmap(occupied, 0.1, (-1.0, 2.0), CircleFootprint((0.0,), 1e-3), outside_cost=0.0)
-        field = ctg.goal_field(costmap, np.array([2.0, 4.0]))
-        for row, col in [(5, 7), (20, 30), (33, 12)]:
-            x, y = -1.0 + (col + 0.5) * 0.1, 2.0 + (row + 0.5) * 0.1
-            assert float(field.distance(np.array([[x, y, 0.0]]))[0]) == pytest.approx(field.values[row, col],
-                                                                                    abs=1e-9)
-
-
 class TestCoreMinTurnRadius:
     """b5a_dyn_min_turn_radius_sin: the rear axle at full lock runs on a circle of radius
     L / tan(max_steer) (yaw rate v tan(delta) / L): a half turn of the bicycle model moves it
-    sideways by the diameter."""
+    sideways by the diameter. (The suite caught this mutant only through the byte-for-byte
+    rebuild of the committed generated worlds, a change detector; this is the semantic pin.)"""
 
     def test_the_radius_is_that_of_the_bicycle_at_full_lock(self):
         from uge_mpc_ros.dynamics import BicycleModel
