@@ -151,3 +151,23 @@ class TestCoreMogRangeCover:
         grid = [(v, s) for v in (2.0, 4.0) for s in steers]
         expected = [grid[k] for k in range(16) if k != 7]
         np.testing.assert_allclose(firsts, expected, rtol=0, atol=1e-12)
+
+
+class TestCoreRefineWarmStartCheapest:
+    """b5a_uge_refine_both_always: refine=best_and_nominal splits the MPPI samples only when an
+    explored particle is the cheapest; with the warm start cheapest it is Alg. 2's one update of
+    all L samples, so the plan is bit-identical to refine=best. At the default temperature (1e-3)
+    the softmax keeps only the best sample and a split update can give the same bits by chance;
+    at temperature 100 the weighted mean mixes many samples and a split is visible."""
+
+    def test_the_option_changes_nothing_when_the_warm_start_is_cheapest(self, open_costmap):
+        from uge_mpc_ros.controllers import UgeConfig, UgeMpc
+        from uge_mpc_ros.cost import CostConfig
+
+        plans = {}
+        for refine in ("best", "best_and_nominal"):
+            ctrl = UgeMpc(UgeConfig(seed=3, refine=refine, temperature=100.0), VehicleConfig(), CostConfig())
+            ctrl.reset(ctrl.feasible(np.tile([2.0, 0.0], (ctrl.config.horizon, 1))))
+            plans[refine] = ctrl.optimise(START, open_costmap, np.array([6.0, 0.0]))
+        assert plans["best"].info["best_particle"] == 0
+        np.testing.assert_array_equal(plans["best"].controls, plans["best_and_nominal"].controls)
