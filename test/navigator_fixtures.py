@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from uge_mpc_ros.controllers import make_config
-from uge_mpc_ros.navigator import NavigatorSettings, Scan
+from uge_mpc_ros.navigator import DRIVING, Navigator, NavigatorSettings, Scan
 
 MS = 1_000_000
 INC = 2 * math.pi / 360
@@ -27,3 +27,13 @@ def wall(distance: float = 3.0) -> np.ndarray:
     r = np.full(360, np.inf)
     r[170:191] = distance
     return r
+
+
+def driving(settings: NavigatorSettings = SMALL, goal=(5.0, 0.0)) -> Navigator:
+    """A navigator with a goal, odometry and one scan, past its first driving cycle."""
+    nav = Navigator(settings)
+    nav.set_goal(np.array(goal))
+    nav.on_odom(0, np.zeros(3), "odom")
+    nav.on_scan(0, scan())
+    assert nav.cycle(10 * MS).status == DRIVING
+    return nav

@@ -10,21 +10,12 @@ import pytest
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.navigator import (DRIVING, GOAL_IN_OBSTACLE, GOAL_OK, GOAL_OUTSIDE, NO_SOLUTION, STALE_ODOM,
                                    STALE_SCAN, Navigator)
-from navigator_fixtures import INC, MS, SMALL, scan, wall
+from navigator_fixtures import INC, MS, SMALL, driving, scan, wall
 
 
 
 
 
-
-
-def driving(goal=(5.0, 0.0)) -> Navigator:
-    nav = Navigator(SMALL)
-    nav.set_goal(np.array(goal))
-    nav.on_odom(0, np.zeros(3), "odom")
-    nav.on_scan(0, scan())
-    assert nav.cycle(10 * MS).status == DRIVING
-    return nav
 
 
 def assert_safe(command, vehicle=VehicleConfig()):

@@ -23,19 +23,10 @@ from uge_mpc_ros.navigator import (DRIVING, NO_SOLUTION, RECOVERING, Navigator, 
                                    NavigatorSettings)
 
 from constant_controller import ConstantCommand
-from navigator_fixtures import INC, MS, SMALL, scan, wall
+from navigator_fixtures import INC, MS, SMALL, driving, scan, wall
 
 
 
-
-
-def driving(settings: NavigatorSettings = SMALL, goal=(5.0, 0.0)) -> Navigator:
-    nav = Navigator(settings)
-    nav.set_goal(np.array(goal))
-    nav.on_odom(0, np.zeros(3), "odom")
-    nav.on_scan(0, scan())
-    assert nav.cycle(10 * MS).status == DRIVING
-    return nav
 
 
 class TestNavigatorNoSolution:

@@ -13,6 +13,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from stub_node import StubNode
 
 
 def _twist(v: float, w: float) -> SimpleNamespace:
@@ -71,30 +72,6 @@ class TestNavigatorRosFootprint:
         np.testing.assert_allclose(corners, [(0.65, 0.25), (-0.15, 0.25), (-0.15, -0.25), (0.65, -0.25)], atol=1e-7)
 
 
-class _Log:
-    def __init__(self) -> None:
-        self.lines: list[tuple[str, str]] = []
-
-    def info(self, text: str) -> None:
-        self.lines.append(("info", text))
-
-    def warning(self, text: str) -> None:
-        self.lines.append(("warning", text))
-
-
-class _Node:
-    """What TfListener needs of a node: subscriptions (not used here) and a logger."""
-
-    def __init__(self) -> None:
-        self.log = _Log()
-
-    def create_subscription(self, *_args) -> None:
-        return None
-
-    def get_logger(self) -> _Log:
-        return self.log
-
-
 class TestNavigatorTfListener:
     def test_without_tf_the_fallback_mount_is_not_a_change(self):
         """b5b_tf_changed_against_tf_mount: with no transform base_link -> laser the node fuses every
@@ -105,7 +82,7 @@ class TestNavigatorTfListener:
         from uge_mpc_ros.ros.tf_listener import TfListener, transform_msg
         from tf2_msgs.msg import TFMessage
 
-        tf = TfListener(_Node(), "base_link")
+        tf = TfListener(StubNode(), "base_link")
         fallback = PlanarMount(0.25)
         assert [tf.scan_mount("laser", fallback) for _ in range(3)] == [(None, False)] * 3
         tf._on_tf(TFMessage(transforms=[transform_msg("base_link", "laser", (0.3, 0.0, 0.2),
