@@ -25,6 +25,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind4a ...  # the fourth round: core numerics
     .venv/bin/python tools/mutation_blind.py --list blind4b ...  # the fourth round: navigator path
     .venv/bin/python tools/mutation_blind.py --list blind5a|blind5b ...  # the fifth round (session 9)
+    .venv/bin/python tools/mutation_blind.py --list blind6 ...   # the sixth round (session 10)
 """
 
 from __future__ import annotations
@@ -57,7 +58,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          "blind4a": ("mutants_blind4a", "mutation_blind4a.json"),
          "blind4b": ("mutants_blind4b", "mutation_blind4b.json"),
          "blind5a": ("mutants_blind5a", "mutation_blind5a.json"),
-         "blind5b": ("mutants_blind5b", "mutation_blind5b.json")}
+         "blind5b": ("mutants_blind5b", "mutation_blind5b.json"),
+         # the sixth round (session 10): core and navigator path, the scope of issue 15's "done when"
+         "blind6": ("mutants_blind6", "mutation_blind6.json")}
 LIST_NAME = "blind"
 
 
