@@ -369,3 +369,40 @@ def test_tuning_on_a_local_ray_gives_the_local_trials(worlds, tmp_path):
     b = json.loads((ray / "results.json").read_text())["methods"]["mppi"]
     assert a["history"] == b["history"] and a["test"] == b["test"]
     assert json.loads((ray / "results.json").read_text())["meta"]["backend"] == "ray"
+
+
+# -- the methods against each other on the test set ---------------------------------------------------
+
+def _runs(successes: dict) -> list[dict]:
+    return [{"world": w, "seed": s, "success": ok} for (w, s), ok in successes.items()]
+
+
+def test_methods_are_compared_with_uge_on_the_shared_test_runs():
+    uge = _runs({("a", 0): True, ("a", 1): True, ("a", 2): True, ("a", 3): False, ("b", 0): True})
+    mppi = _runs({("a", 0): True, ("a", 1): False, ("a", 2): False, ("a", 3): True, ("c", 0): True})
+    svmpc = _runs({("a", 0): False, ("a", 1): False, ("a", 2): False, ("a", 3): False, ("b", 0): False})
+    tests = {"uge": {"best": uge, "default": uge}, "mppi": {"best": mppi, "default": uge},
+             "svmpc": {"best": svmpc, "default": svmpc}}
+    between = tune.between_methods(tests)
+    assert set(between) == {"mppi", "svmpc"}
+    # (b, 0) and (c, 0) are not shared with MPPI; of (a, 0..3): only UGE on 1 and 2, only MPPI on 3
+    assert between["mppi"]["best"] == {"shared": 4, "only_reference": 2, "only_other": 1, "mcnemar_p": 1.0}
+    assert between["mppi"]["default"]["only_reference"] == between["mppi"]["default"]["only_other"] == 0
+    # SV-MPC fails all five shared runs UGE arrives in four of: exact two-sided p = 2 * 0.5^4
+    assert between["svmpc"]["best"]["only_reference"] == 4 and between["svmpc"]["best"]["only_other"] == 0
+    assert between["svmpc"]["best"]["mcnemar_p"] == pytest.approx(0.125)
+    assert tune.between_methods({"mppi": tests["mppi"]}) == {}
+
+
+def test_the_table_and_results_compare_the_tuned_methods_with_uge(fake, worlds, tmp_path):
+    data = tune.main(config(worlds, methods=("uge", "mppi"), trials=2, test_runs=2), tmp_path / "out")
+    pair = data["against_uge"]["mppi"]
+    assert pair["best"]["shared"] == pair["default"]["shared"] == 2
+    stored = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert stored["against_uge"] == json.loads(json.dumps(data["against_uge"]))
+    table = (tmp_path / "out" / "table.md").read_text()
+    row = next(line for line in table.splitlines() if line.startswith("| MPPI | ") and "tuned" not in line
+               and line.count("|") == 4)
+    assert row == (f"| MPPI | {pair['best']['only_reference']} / {pair['best']['only_other']}, p = "
+                   f"{pair['best']['mcnemar_p']:.3g} | {pair['default']['only_reference']} / "
+                   f"{pair['default']['only_other']}, p = {pair['default']['mcnemar_p']:.3g} |")

@@ -284,7 +284,27 @@ def summarise(config: TuneConfig, method: str, study, test_best: list[dict], tes
     }
 
 
-def table(config: TuneConfig, summary: dict) -> str:
+def between_methods(tests: dict[str, dict[str, list[dict]]], reference: str = "uge") -> dict:
+    """Each method against ``reference`` on the test set, paired on (world, seed): tuned against
+    tuned (``best``) and default against default, as discordant counts and the exact McNemar p.
+    Empty when ``reference`` was not tuned."""
+    if reference not in tests:
+        return {}
+    key = lambda r: (r["world"], r["seed"])  # noqa: E731
+    out: dict = {}
+    for other, runs in tests.items():
+        if other == reference:
+            continue
+        out[other] = {}
+        for which in ("best", "default"):
+            only_ref, only_other, shared = paired_counts({key(r): r["success"] for r in tests[reference][which]},
+                                                         {key(r): r["success"] for r in runs[which]})
+            out[other][which] = {"shared": shared, "only_reference": only_ref, "only_other": only_other,
+                                 "mcnemar_p": mcnemar(only_ref, only_other)}
+    return out
+
+
+def table(config: TuneConfig, summary: dict, between: dict | None = None, reference: str = "uge") -> str:
     from .tables import METHOD_NAMES
 
     lines = [
@@ -308,6 +328,15 @@ def table(config: TuneConfig, summary: dict) -> str:
         lines.append(f"| {METHOD_NAMES.get(m, m)} | {which} | {cell(d['train'])} | {cell(b['train'])} | "
                      f"{cell(t['default'])} | {cell(t['best'])} | {p['only_best']} / {p['only_default']}, "
                      f"p = {p['mcnemar_p']:.3g} |")
+    if between:
+        ref = METHOD_NAMES.get(reference, reference)
+        lines += ["", f"{ref} against each method on the test set, paired on (world, seed): only {ref} / only the "
+                  "other, exact McNemar p.", "",
+                  f"| {ref} vs | tuned vs tuned | default vs default |", "|---|---|---|"]
+        for other, pair in between.items():
+            cells = [f"{pair[w]['only_reference']} / {pair[w]['only_other']}, p = {pair[w]['mcnemar_p']:.3g}"
+                     for w in ("best", "default")]
+            lines.append(f"| {METHOD_NAMES.get(other, other)} | {cells[0]} | {cells[1]} |")
     lines += ["", "Best settings (Optuna parameters):", ""]
     for m, s in summary.items():
         lines.append(f"- {METHOD_NAMES.get(m, m)}: `{json.dumps(s['best']['params'])}`")
@@ -384,6 +413,7 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
     finally:
         bar.close()
     summary = {}
+    tests: dict[str, dict[str, list[dict]]] = {}
     for m in config.methods:
         study = studies[m]
         best = best_trial(study, config.trials)
@@ -393,6 +423,8 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
         else:
             test_best = _test_run(config, m, best.user_attrs["overrides"], out_dir / "test" / f"{m}-best", jobs)
         summary[m] = summarise(config, m, study, test_best, test_default)
+        tests[m] = {"best": test_best, "default": test_default}
+    between = between_methods(tests)
     data = {"meta": {"benchmark": "tune", "storage": storage, "study": config.study, "methods": list(config.methods),
                      "trials": config.trials, "budget": config.budget, "seed": config.seed,
                      "runs_per_world": config.runs_per_world, "test_runs": config.test_runs or config.runs_per_world,
@@ -401,7 +433,7 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
                      "train_worlds": world_digests(config.train_worlds),
                      "test_worlds": world_digests(config.test_worlds),
                      "finished": time.strftime("%Y-%m-%d %H:%M:%S"), **(run_meta or {})},
-            "methods": summary}
+            "methods": summary, "against_uge": between}
     for m, s in summary.items():
         tree = params_tree(m, config, s["best"]["overrides"])
         if validate_params:
@@ -415,5 +447,5 @@ def main(config: TuneConfig, out_dir: Path, storage: str | None = None, jobs: in
     tmp = out_dir / (RESULTS_FILE + ".tmp")
     tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
     tmp.replace(out_dir / RESULTS_FILE)
-    (out_dir / "table.md").write_text(table(config, summary), encoding="utf-8")
+    (out_dir / "table.md").write_text(table(config, summary, between), encoding="utf-8")
     return data
