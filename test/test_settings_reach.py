@@ -83,6 +83,7 @@ def _candidates(c: Controller, p: Plan):
 
 
 OBSERVE = {"plan": _plan, "rollouts": _rollouts, "kept": _kept, "candidates": _candidates}
+PRECONDITIONS = {"explored_best": lambda c, p: p.info["best_particle"] != 0}
 
 
 @dataclass(frozen=True)
@@ -95,6 +96,7 @@ class Change:
     goal: str = "behind"
     steps: int = 1
     why: str = ""
+    needs: str = ""  # a precondition on the base run (PRECONDITIONS), so the branch is really taken
 
 
 # Keys: a field name (every method that has it) or "<method>.<field>" (that method only, first).
@@ -134,8 +136,8 @@ CHANGES: dict[str, Change] = {
     "separation": Change((False,), "rollouts"),
     "selection": Change(("random", "euclidean"), "kept"),
     "persistent": Change((True,), "kept", steps=2, why="the kept particles start the *next* cycle's separation"),
-    "refine": Change(("best_and_nominal",), context={"temperature": 10.0},
-                     why="splits only when an explored particle is the cheapest (checked below)"),
+    "refine": Change(("best_and_nominal",), context={"temperature": 10.0}, needs="explored_best",
+                     why="splits only when an explored particle is the cheapest"),
     "separation_noise": Change(("rate", "lowpass"), "kept"),
     "separation_gain": Change(((2.0, 1.0), (1.0, 0.5)), "kept"),
     "separation_tau": Change((0.1, 5.0), "kept", context={"separation_noise": "lowpass"},
@@ -189,8 +191,10 @@ def _differs(a, b) -> bool:
 
 @pytest.mark.parametrize("method, name, value, change", list(_cases()))
 def test_every_controller_setting_reaches_the_plan(method: str, name: str, value, change: Change) -> None:
-    base_settings = {**change.context}
-    _, base_plan_value = _observed(method, base_settings, change)
+    base_controller, base_plan = scene(method, dict(change.context), goal=change.goal, steps=change.steps)
+    base_plan_value = OBSERVE[change.observe](base_controller, base_plan)
+    if change.needs:
+        assert PRECONDITIONS[change.needs](base_controller, base_plan), f"the scene does not take {change.needs}"
     changed = {**change.context, name: value}
     reference = {**BASE[method], **change.context}
     assert reference.get(name, getattr(REGISTRY[method].config(), name)) != value, "the table must change the field"
@@ -248,3 +252,101 @@ def test_every_cost_field_has_an_entry_and_no_entry_is_stale() -> None:
     stale = [k for k in (*CHANGES, *EXTRA) if k.rpartition(".")[2] not in known
              or ("." in k and k.partition(".")[0] not in REGISTRY)]
     assert not stale, f"entries for fields that no longer exist: {stale}"
+
+
+# -- directions ------------------------------------------------------------------------------------------
+def _roughness(controller: Controller, plan: Plan) -> float:
+    """The smoothness term's sum without its weight: squared control changes in noise_std units,
+    from the command in effect on."""
+    u = np.vstack([controller.command_in_effect[None], plan.controls])
+    return float(((np.diff(u, axis=0) / controller.noise_std) ** 2).sum())
+
+
+@pytest.mark.parametrize("method", list(REGISTRY))
+def test_a_larger_lambda_u_gives_a_smoother_plan(method: str) -> None:
+    # At the arg-min temperature the plan is (close to) the cheapest sample: with lambda_u = 1e4 the
+    # cheapest is the smoothest one.
+    rough = [_roughness(*scene(method, {}, CostConfig(lambda_u=w))) for w in (0.0, 1e4)]
+    assert rough[1] < 0.9 * rough[0], rough
+
+
+def _sample_spread(method: str, noise_std: tuple[float, float]) -> np.ndarray:
+    """(2,) std of the sampled controls about their group (component, particle) mean, averaged over
+    the horizon, from the first cost batch of the method's sample count."""
+    values = {**BASE[method], "noise_std": noise_std}
+    controller = make_controller(method, VEHICLE, CostConfig(), **values)
+    controller.reset(np.tile([1.0, 0.0], (values["horizon"], 1)))
+    cfg = controller.config
+    groups, per_group = {"mppi": lambda: (1, cfg.samples), "log_mppi": lambda: (1, cfg.samples),
+                         "mog_mppi": lambda: (cfg.num_components, cfg.per_component),
+                         "svmpc": lambda: (cfg.num_particles, cfg.per_particle),
+                         "uge": lambda: (1, cfg.mppi_samples)}[method]()  # UGE: its final MPPI update
+    seen: list[np.ndarray] = []
+    evaluate = controller.evaluate
+
+    def recording(states, controls, *args, **kwargs):
+        seen.append(np.array(controls))
+        return evaluate(states, controls, *args, **kwargs)
+
+    controller.evaluate = recording
+    controller.optimise(START, _costmap("behind"), np.array(SCENES["behind"][1]))
+    batch = next(b for b in seen if len(b) == groups * per_group)
+    grouped = batch.reshape(groups, per_group, *batch.shape[1:])
+    return grouped.std(axis=1).mean(axis=(0, 1))
+
+
+@pytest.mark.parametrize("method", list(REGISTRY))
+def test_a_larger_noise_std_gives_a_wider_spread_of_samples(method: str) -> None:
+    narrow, wide = _sample_spread(method, (0.5, 0.1)), _sample_spread(method, (2.0, 0.35))
+    assert (wide > 1.05 * narrow).all(), (narrow, wide)  # both components (projection caps the growth)
+
+
+def test_more_iterations_book_exactly_the_candidates_they_roll_out() -> None:
+    # Alg. 1: each iteration rolls out M candidates for each of the N - 1 explored particles;
+    # N particles + L MPPI samples + 1 plan are booked once.
+    n, m, l = 4, 3, 24
+    for k in (0, 1, 2, 5):
+        _, plan = scene("uge", {"iterations": k, "candidates_per_particle": m, "num_particles": n, "mppi_samples": l})
+        assert plan.rollouts == n + k * (n - 1) * m + l + 1
+
+
+def test_without_separation_only_the_particles_the_mppi_samples_and_the_plan_are_rolled_out() -> None:
+    _, plan = scene("uge", {"separation": False, "candidates_per_particle": 3})
+    assert plan.rollouts == 4 + 24 + 1
+
+
+@pytest.mark.parametrize("method, counts", [
+    ("mppi", {"num_samples": 10}), ("log_mppi", {"num_samples": 17}),
+    ("mog_mppi", {"num_components": 3, "samples_per_component": 5}),
+    ("svmpc", {"num_particles": 3, "samples_per_particle": 5}),
+])
+def test_the_sample_counts_book_exactly_their_rollouts(method: str, counts: dict) -> None:
+    _, plan = scene(method, counts)
+    expected = {"mppi": 10 + 1, "log_mppi": 17 + 1, "mog_mppi": 3 * 5 + 1, "svmpc": 3 * 5 + 3 + 1}[method]
+    assert plan.rollouts == expected  # samples, SV-MPC's updated particles scored, the plan
+
+
+@pytest.mark.parametrize("method", list(REGISTRY))
+def test_the_horizon_and_the_hold_shape_the_plan(method: str) -> None:
+    for horizon, hold in ((12, 1), (20, 4)):
+        _, plan = scene(method, {"horizon": horizon, "hold_steps": hold})
+        assert plan.controls.shape == (horizon, 2) and plan.states.shape == (horizon + 1, 3)
+        # the executed command is held for hold_steps model steps: those controls are equal
+        assert (plan.controls[:hold] == plan.controls[0]).all()
+        assert not (plan.controls[: hold + 1] == plan.controls[0]).all()
+
+
+@pytest.mark.parametrize("method", list(REGISTRY))
+def test_a_larger_lambda_obs_keeps_the_plan_further_from_the_obstacle(method: str) -> None:
+    costmap = _costmap("blocked")
+    exposure = [float(costmap.footprint_cost(scene(method, {"temperature": SOFT}, CostConfig(lambda_obs=w),
+                                                     goal="blocked")[1].states[None]).sum()) for w in (10.0, 1e5)]
+    assert exposure[1] < exposure[0], exposure
+
+
+@pytest.mark.parametrize("method", list(REGISTRY))
+def test_a_larger_lambda_dist_brings_the_plan_closer_to_the_goal(method: str) -> None:
+    goal = np.array(SCENES["behind"][1])
+    far = [float(np.hypot(*(scene(method, {"temperature": SOFT}, CostConfig(lambda_dist=w))[1].states[:, :2]
+                            - goal).T).sum()) for w in (1.0, 100.0)]
+    assert far[1] < far[0], far
