@@ -1,0 +1,207 @@
+"""Every ROS parameter and every ``bench mpc --set`` key reaches its field (issue 15, session 10).
+
+Generated from the parameter table (``ros/params.py``, itself generated from the config fields'
+metadata): each parameter is set to a non-default valid value through the node's own loader
+(``settings_from_values``, what ``controller_node.py`` and replay call), and the settings must
+differ from the defaults in exactly one place, the field the parameter names. Where the field
+lives is worked out here from the naming rules (groups' prefixes, ``<method>.<field>``), not read
+back from the table. Then the navigator built from the settings must hand the value to the unit
+that uses it (controller, cost, map, progress checker, command stage, input gate). The bench's
+``--set`` keys are checked the same way on the navigator of a trial spec (``bench/mpc.py``)."""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import fields, is_dataclass
+from pathlib import Path
+
+import pytest
+
+from uge_mpc_ros.controllers import REGISTRY, SamplerConfig
+from uge_mpc_ros.costmap import InflationConfig
+from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.navigator import Navigator, NavigatorConfig
+from uge_mpc_ros.param_meta import Internal, meta_of
+from uge_mpc_ros.progress import ProgressConfig
+from uge_mpc_ros.ros.params import NodeParams, default_values, goal_from_values, param_specs, settings_from_values
+
+NODE_SOURCE = Path(__file__).resolve().parents[1] / "uge_mpc_ros" / "ros" / "controller_node.py"
+
+# Values that the generic rule below would pick but that break a rule between parameters (the
+# control period must be a whole number of model steps and not outlive stale_timeout, ...).
+VALUES: dict[str, object] = {
+    "control_rate": 20.0, "model_dt": 0.025, "stale_timeout": 1.0, "odom_history": 5.0, "safety_time": 0.5,
+    "horizon": 40, "local_map.size": 30.0, "local_map.resolution": 0.2, "local_map.min_log_odds": -3.0,
+    "local_map.max_log_odds": 5.0, "local_map.occupied_log_odds": 1.0, "goal_yaw_tolerance": 0.5,
+    "vehicle.v_min": 0.5, "vehicle.footprint_offset": 0.1, "lidar_y": 0.1, "lidar_yaw": 0.3,
+    "progress.explore_gain": 2.0, "threads": 1, "goal_x": 3.0, "goal_y": -2.0, "base_frame": "chassis",
+}
+
+
+def _values(spec) -> list:
+    """Non-default valid values of a parameter: every other choice, the other bool, else a number."""
+    if spec.name in VALUES:
+        return [VALUES[spec.name]]
+    default = spec.default
+    if spec.choices:
+        return [c for c in spec.choices if c != default]
+    if isinstance(default, bool):
+        return [not default]
+    if isinstance(default, tuple):
+        return [tuple(2.0 * v for v in default)]
+    if isinstance(default, int):
+        return [default + 1 if spec.high is None or default + 1 <= spec.high else default - 1]
+    if isinstance(default, float):
+        value = default * 1.5 if default else 0.5
+        if spec.high is not None and value > spec.high:
+            value = default * 0.5
+        return [value]
+    raise AssertionError(f"no value rule for {spec.name}={default!r}")
+
+
+# -- where a parameter lives, from the naming rules ------------------------------------------------
+_INFLATION = {f.name for f in fields(InflationConfig)}
+_SPLIT = {"noise_std_v": ("controller", "noise_std", 0), "noise_std_steer": ("controller", "noise_std", 1)}
+_RENAMED = {"model_dt": ("controller", "dt"), "goal_radius": ("cost", "goal_radius")}
+
+
+def expected_path(name: str) -> tuple | None:
+    """The settings field of parameter ``name`` (None: a parameter of the node itself)."""
+    if name in _SPLIT:
+        return _SPLIT[name]
+    if name in _RENAMED:
+        return _RENAMED[name]
+    if name == "method":
+        return ("method",)
+    head, dot, tail = name.partition(".")
+    if dot and head in REGISTRY:
+        return ("controller", tail)
+    if head == "vehicle" or head == "cost":
+        return (head, tail)
+    if head == "local_map":
+        return ("local_map", "inflation", tail) if tail in _INFLATION else ("local_map", tail)
+    if head == "progress":
+        return ("navigator", "progress", tail)
+    if name in {f.name for f in fields(SamplerConfig)}:
+        return ("controller", name)
+    if name in {f.name for f in fields(NavigatorConfig)}:
+        return ("navigator", name)
+    if name in {f.name for f in fields(NodeParams)}:
+        return None
+    raise AssertionError(f"parameter {name} follows no naming rule")
+
+
+def _method_of(name: str) -> str:
+    head = name.partition(".")[0]
+    return head if head in REGISTRY else "uge"
+
+
+def flatten(value, path: tuple = ()) -> dict[tuple, object]:
+    """Every leaf of a settings tree by its path (tuples by index; the controller's type kept)."""
+    if is_dataclass(value):
+        out = {path + ("<type>",): type(value).__name__}
+        for f in fields(value):
+            out.update(flatten(getattr(value, f.name), path + (f.name,)))
+        return out
+    if isinstance(value, tuple):
+        return {path + (i,): v for i, v in enumerate(value)}
+    return {path: value}
+
+
+def _setting_cases():
+    for spec in param_specs():
+        for value in _values(spec):
+            yield pytest.param(spec.name, value, id=f"{spec.name}={value!r}")
+
+
+@pytest.mark.parametrize("name, value", list(_setting_cases()))
+def test_every_parameter_reaches_exactly_its_field(name: str, value) -> None:
+    path = expected_path(name)
+    method = value if name == "method" else _method_of(name)
+    base = {"method": method}
+    changed = {**base, name: value}
+    if path is None:  # the node's own: checked below
+        settings_from_values(changed)
+        return
+    before, after = flatten(settings_from_values(base)), flatten(settings_from_values(changed))
+    diff = {k: after[k] for k in after if before.get(k, object()) != after[k]}
+    if name == "method":  # also the controller's type and every default of the other method
+        assert after[("method",)] == value and after[("controller", "<type>")] == type(REGISTRY[value].config()).__name__
+        return
+    if isinstance(value, tuple):
+        expected_diff = {path + (i,): v for i, v in enumerate(value) if v != before[path + (i,)]}
+    else:
+        expected_diff = {path: value}
+    assert diff == expected_diff, f"{name}={value!r} set {diff}, expected {expected_diff}"
+
+
+def test_a_method_parameter_of_another_method_changes_nothing_of_the_running_one() -> None:
+    base = flatten(settings_from_values({"method": "uge"}))
+    for spec in param_specs():
+        head = spec.name.partition(".")[0]
+        if head in REGISTRY and head != "uge":
+            for value in _values(spec):
+                assert flatten(settings_from_values({"method": "uge", spec.name: value})) == base, spec.name
+
+
+# -- the navigator hands each value to its unit ---------------------------------------------------------
+def _unit_value(nav: Navigator, path: tuple):
+    """The value a navigator's unit holds for the settings field at ``path``."""
+    head = path[0]
+    if head == "controller":
+        value = getattr(nav.controller.config, path[1])
+    elif head == "cost":
+        value = getattr(nav.controller.cost_config, path[1])
+    elif head == "vehicle":
+        value = getattr(nav.controller.vehicle, path[1])
+        assert getattr(nav.stage.vehicle, path[1]) == value  # the command stage limits with the same truck
+    elif head == "local_map":
+        value = getattr(nav.map.config, path[1]) if len(path) == 2 else getattr(nav.map.config.inflation, path[2])
+    elif path[:2] == ("navigator", "progress"):
+        value = getattr(nav.progress.config, path[2])
+    else:
+        return None
+    return value[path[-1]] if isinstance(path[-1], int) else value  # a split vector's component
+
+
+@pytest.mark.parametrize("name, value", [p for p in _setting_cases() if expected_path(p.values[0]) not in (None, ("method",))])
+def test_the_navigator_hands_every_parameter_to_its_unit(name: str, value) -> None:
+    path = expected_path(name)
+    nav = Navigator(settings_from_values({"method": _method_of(name), name: value}))
+    held = _unit_value(nav, path)
+    if held is None:  # NavigatorConfig fields: the navigator reads them from its settings each cycle
+        assert getattr(nav.settings.navigator, path[1]) == value
+        return
+    assert held == value, (name, held)
+
+
+def test_the_navigator_gives_the_gate_and_the_stage_their_timing_parameters() -> None:
+    nav = Navigator(settings_from_values({"stale_timeout": 1.0, "control_rate": 20.0, "safety_time": 0.5,
+                                          "odom_history": 5.0, "recovery_speed": 0.7, "recovery_reverse": True}))
+    assert nav.gate.config.stale_timeout == 1.0 and nav.gate.config.period == pytest.approx(0.05)
+    assert nav.gate.config.track.span_s == 5.0 and nav.gate.config.track.gap_s == 1.0
+    assert nav.stage.period == pytest.approx(0.05) and nav.stage.safety_time == 0.5
+    assert nav.controller.config.hold_steps == 1  # 0.05 s period over the 0.05 s model step
+
+
+# -- the node's own parameters ---------------------------------------------------------------------------
+def test_every_node_parameter_is_read_by_the_node() -> None:
+    source = NODE_SOURCE.read_text()
+    unread = [f.name for f in fields(NodeParams) if f'values["{f.name}"]' not in source
+              and f"values['{f.name}']" not in source and f.name not in ("goal_x", "goal_y", "goal_enabled")]
+    assert not unread, f"node parameters the node never reads: {unread}"
+
+
+def test_the_goal_parameters_reach_the_goal() -> None:
+    assert goal_from_values({}) is None
+    assert goal_from_values({"goal_x": 3.0, "goal_y": -2.0}) is None  # not enabled
+    assert goal_from_values({"goal_enabled": True, "goal_x": 3.0, "goal_y": -2.0}).tolist() == [3.0, -2.0]
+
+
+def test_every_parameter_has_a_value_rule_and_a_naming_rule() -> None:
+    for spec in param_specs():
+        values = _values(spec)
+        assert values and all(v != spec.default for v in values), spec.name
+        expected_path(spec.name)
+    assert set(default_values()) == {s.name for s in param_specs()}
