@@ -205,3 +205,95 @@ def test_every_parameter_has_a_value_rule_and_a_naming_rule() -> None:
         assert values and all(v != spec.default for v in values), spec.name
         expected_path(spec.name)
     assert set(default_values()) == {s.name for s in param_specs()}
+
+
+# -- bench mpc --set ---------------------------------------------------------------------------------------
+def _trial_navigator(method: str, overrides: dict, **spec) -> Navigator:
+    from uge_mpc_ros.bench.mpc import trial_setup
+
+    base = {"method": method, "budget": 256, "seed": 4, "time_limit": 5.0, "overrides": overrides}
+    return trial_setup({**base, **spec})[0]
+
+
+# Set by the trial itself (the simulator's model step, the hold from the control rate): refused.
+_BENCH_OWN = ("dt", "hold_steps")
+
+
+def _bench_value(method: str, name: str):
+    """A non-default value of controller setting ``name`` through the parameter table's rule."""
+    if name == "dt":
+        return 0.025
+    if name == "noise_std":
+        return (1.5, 0.3)
+    specs = {s.name: s for s in param_specs()}
+    spec = specs.get(f"{method}.{name}", specs.get(name))
+    return _values(spec)[0]
+
+
+def _bench_cases():
+    for method, reg in REGISTRY.items():
+        for f in fields(reg.config):
+            if isinstance(meta_of(reg.config, f.name), Internal) or f.name in _BENCH_OWN:
+                continue  # hold_steps (internal) and dt: refused, below
+            value = _bench_value(method, f.name)
+            for key in (f.name, f"{method}.{f.name}"):
+                yield pytest.param(method, key, f.name, value, id=f"{method}:{key}={value!r}")
+
+
+@pytest.mark.parametrize("method, key, name, value", list(_bench_cases()))
+def test_every_bench_set_key_reaches_the_controller_of_the_trial(method: str, key: str, name: str, value) -> None:
+    nav = _trial_navigator(method, {key: list(value) if isinstance(value, tuple) else value})
+    assert getattr(nav.controller.config, name) == value
+    assert getattr(nav.settings.controller, name) == value
+
+
+@pytest.mark.parametrize("key", ["dt", "uge.dt", "hold_steps", "mppi.hold_steps"])
+def test_a_bench_set_of_what_the_trial_sets_itself_is_refused(key: str) -> None:
+    # Found here: --set dt=0.025 was accepted and then replaced by the simulator's 0.05 s model
+    # step (sim/closed_loop.navigator_settings), a setting that reached nothing.
+    from uge_mpc_ros.bench.mpc import MpcBenchConfig
+
+    with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+        MpcBenchConfig(methods=("uge", "mppi"), budget=256, overrides={key: 0.025 if "dt" in key else 4})
+    with pytest.raises(ValueError, match="set by the simulator"):
+        _trial_navigator("uge", {key: 0.025 if "dt" in key else 4})
+
+
+def test_a_method_key_of_another_method_leaves_the_trial_at_its_defaults() -> None:
+    base = flatten(_trial_navigator("mppi", {}).settings)
+    assert flatten(_trial_navigator("mppi", {"uge.iterations": 3, "svmpc.step_size": 0.5}).settings) == base
+
+
+@pytest.mark.parametrize("field_name", [f.name for f in fields(VehicleConfig)])
+def test_every_bench_vehicle_key_reaches_the_trial(field_name: str) -> None:
+    spec = {s.name: s for s in param_specs()}[f"vehicle.{field_name}"]
+    value = _values(spec)[0]
+    nav = _trial_navigator("mppi", {f"vehicle.{field_name}": value})
+    assert getattr(nav.settings.vehicle, field_name) == value
+    assert getattr(nav.controller.vehicle, field_name) == value and getattr(nav.stage.vehicle, field_name) == value
+    others = {f.name for f in fields(VehicleConfig)} - {field_name}
+    assert all(getattr(nav.settings.vehicle, o) == getattr(VehicleConfig(), o) for o in others)
+
+
+@pytest.mark.parametrize("field_name", [f.name for f in fields(ProgressConfig)])
+def test_every_bench_progress_key_reaches_the_progress_checker(field_name: str) -> None:
+    spec = {s.name: s for s in param_specs()}[f"progress.{field_name}"]
+    value = _values(spec)[0]
+    nav = _trial_navigator("uge", {f"progress.{field_name}": value})
+    assert getattr(nav.progress.config, field_name) == value
+    others = {f.name for f in fields(ProgressConfig)} - {field_name}
+    assert all(getattr(nav.progress.config, o) == getattr(ProgressConfig(), o) for o in others)
+
+
+def test_the_bench_cost_options_reach_the_controller_of_the_trial() -> None:
+    nav = _trial_navigator("svmpc", {}, lambda_u=3.5, goal_distance="geodesic")
+    assert nav.controller.cost_config.lambda_u == 3.5 and nav.controller.cost_config.goal_distance == "geodesic"
+    assert nav.settings.cost.lambda_u == 3.5
+    default = _trial_navigator("svmpc", {})
+    assert default.controller.cost_config.lambda_u == 0.0 and default.controller.cost_config.goal_distance == "euclidean"
+
+
+def test_the_bench_seed_and_budget_reach_the_controller_of_the_trial() -> None:
+    nav = _trial_navigator("mppi", {}, seed=11, budget=300)
+    assert nav.controller.config.seed == 11 and nav.controller.config.sample_budget == 300
+    assert nav.controller.config.samples == 299  # MPPI fills the budget, less the plan rollout

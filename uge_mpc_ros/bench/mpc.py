@@ -47,11 +47,20 @@ _PROGRESS = meta_of(NavigatorConfig, "progress").prefix
 _VEHICLE = meta_of(NavigatorSettings, "vehicle").prefix
 
 
+# Controller settings a trial sets itself (the simulator's model step; the hold from the control
+# rate): a --set of them would be dropped silently, so it is refused.
+_TRIAL_OWN = ("dt", "hold_steps")
+
+
 def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
     """--set KEY=VALUE: (the controller settings, the navigator's ProgressConfig from progress.*);
     vehicle.* goes to :func:`actuator_setup`."""
     overrides = overrides or {}
     controller = {k: v for k, v in overrides.items() if not k.startswith((_PROGRESS, _VEHICLE))}
+    own = sorted(k for k in controller if k.rpartition(".")[2] in _TRIAL_OWN)
+    if own:
+        raise ValueError(f"--set {', '.join(own)}: set by the simulator (model step {SimConfig().model_dt:g} s, "
+                         f"each command held for the control period), not by --set")
     progress = {k: v for k, v in overrides.items() if k.startswith(_PROGRESS)}
     try:
         return controller, with_settings(ProgressConfig(), progress, _PROGRESS)
