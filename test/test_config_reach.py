@@ -371,9 +371,126 @@ def test_the_command_stage_script_by_hand() -> None:
     assert _stage(safety_time=0.5, model_dt=0.1, period=0.2)[3] == 20  # half the resolution: half the states
 
 
+# -- NavigatorConfig: each field through a navigator on scripted inputs -----------------------------------
+def _navigator(cfg: NavigatorConfig):
+    from dataclasses import replace as _replace
+
+    from navigator_fixtures import SMALL
+
+    from uge_mpc_ros.navigator import Navigator
+
+    return Navigator(_replace(SMALL, navigator=cfg))
+
+
+def _nav_timing(cfg: NavigatorConfig) -> tuple:
+    nav = _navigator(cfg)
+    return nav.stage.period, nav.controller.config.hold_steps, nav.gate.config.period, nav.stage.safety_time
+
+
+def _nav_stale(cfg: NavigatorConfig) -> str:
+    """Odometry and a scan at 0, then a cycle 0.7 s later with nothing new."""
+    from navigator_fixtures import MS, scan
+
+    nav = _navigator(cfg)
+    nav.set_goal(np.array([5.0, 0.0]))
+    nav.on_odom(0, np.zeros(3), "odom")
+    nav.on_scan(0, scan())
+    nav.cycle(10 * MS)
+    return nav.cycle(700 * MS).status
+
+
+def _nav_predicted(cfg: NavigatorConfig) -> tuple:
+    """The pose planned from 90 ms after odometry that says the truck stands at the origin, while
+    the last published command moves it."""
+    from navigator_fixtures import MS, scan
+
+    nav = _navigator(cfg)
+    nav.set_goal(np.array([5.0, 0.0]))
+    nav.on_odom(0, np.zeros(3), "odom")
+    nav.on_scan(0, scan())
+    nav.cycle(10 * MS)
+    nav.on_odom(100 * MS, np.zeros(3), "odom")
+    nav.on_scan(100 * MS, scan())
+    cycle = nav.cycle(190 * MS)
+    return tuple(np.round(cycle.pose, 9).tolist())
+
+
+def _nav_mapped(cfg: NavigatorConfig) -> tuple:
+    """The cells a wall 3 m from the LiDAR marks, from 2 deg right to 20 deg left of its axis (not
+    symmetric: a mirrored LiDAR sees it elsewhere); no TF: the mount fallback of the config."""
+    from navigator_fixtures import MS, scan
+
+    nav = _navigator(cfg)
+    nav.set_goal(np.array([5.0, 0.0]))
+    nav.on_odom(0, np.zeros(3), "odom")
+    ranges = np.full(360, np.inf)
+    ranges[178:201] = 3.0  # beam 180 looks along the LiDAR's axis
+    for k in range(3):
+        nav.on_scan(k * 10 * MS, scan(ranges))
+        nav.cycle((k + 1) * 10 * MS)
+    rows, cols = np.nonzero(nav.map.occupied)
+    return tuple(sorted(zip((cols + nav.map.origin_cell[0]).tolist(), (rows + nav.map.origin_cell[1]).tolist())))
+
+
+def _nav_goal_kept(cfg: NavigatorConfig) -> tuple:
+    """A goal re-sent 0.1 m and 0.1 rad away: the same goal (kept) or a new one?"""
+    nav = _navigator(cfg)
+    nav.set_goal(np.array([5.0, 0.0]), yaw=0.0)
+    nav.set_goal(np.array([5.1, 0.0]), yaw=0.0)
+    moved = tuple(nav.goal_state.goal.tolist())
+    nav.set_goal(np.array([5.1, 0.0]), yaw=0.1)
+    return moved, nav.goal_state.yaw
+
+
+def _nav_history(cfg: NavigatorConfig) -> bool:
+    """Is the pose of 1.5 s before the newest odometry still known (for a scan stamped then)?"""
+    from navigator_fixtures import MS
+
+    nav = _navigator(cfg)
+    for k in range(21):
+        nav.on_odom(k * 100 * MS, np.array([0.1 * k, 0.0, 0.0]), "odom")
+    return nav.gate.pose_at(500 * MS) is not None
+
+
+def _nav_recovery(cfg: NavigatorConfig) -> RecoveryConfig:
+    return cfg.recovery  # the Navigator hands this to Recovery at every no-solution cycle (navigator.py)
+
+
+def _nav_progress(cfg: NavigatorConfig) -> ProgressConfig:
+    return _navigator(cfg).progress.config
+
+
+NAVIGATOR: dict[str, Reach | CannotAlone] = {
+    "control_rate": Reach(20.0, _nav_timing, lambda c: (1 / c.control_rate, round(1 / c.control_rate / 0.05),
+                                                        1 / c.control_rate, 0.0)),
+    "stale_timeout": Reach(1.0, _nav_stale, lambda c: "stale_odom" if c.stale_timeout < 0.69 else "driving"),
+    "latency_compensation": Reach(False, _nav_predicted),
+    "lidar_offset": Reach(0.75, _nav_mapped),
+    "lidar_y": Reach(0.5, _nav_mapped),
+    "lidar_yaw": Reach(0.3, _nav_mapped),
+    "lidar_upside_down": Reach(True, _nav_mapped),
+    "safety_time": Reach(0.5, _nav_timing),
+    "goal_approach": CannotAlone("the cap binds only at speed near the goal (many cycles)",
+                                 "test_pinned_mutants.py::test_the_goal_approach_caps_the_speed_to_stop_at_max_decel_on_the_goal"),
+    "goal_tolerance": Reach(0.2, _nav_goal_kept, lambda c: ((5.0 if c.goal_tolerance > 0.1 else 5.1, 0.0),
+                                                            0.0 if c.goal_yaw_tolerance > 0.1 else 0.1)),
+    "goal_yaw_tolerance": Reach(0.2, _nav_goal_kept, lambda c: ((5.0 if c.goal_tolerance > 0.1 else 5.1, 0.0),
+                                                                0.0 if c.goal_yaw_tolerance > 0.1 else 0.1)),
+    "odom_history": Reach(1.0, _nav_history, lambda c: c.odom_history >= 1.5),
+    "recovery_after": Reach(2.0, _nav_recovery),
+    "recovery_time": Reach(0.5, _nav_recovery),
+    "recovery_speed": Reach(0.6, _nav_recovery),
+    "recovery_attempts": Reach(4, _nav_recovery),
+    "recovery_reverse": Reach(True, _nav_recovery),
+    "recovery_on_hold": Reach(False, _nav_recovery),
+    "progress": Reach(ProgressConfig(time_allowance=3.0), _nav_progress),
+}
+
+
 # -- the tables are complete ------------------------------------------------------------------------------
 TABLES = {VehicleConfig: VEHICLE, PlantConfig: PLANT, LocalMapConfig: LOCAL_MAP, InflationConfig: INFLATION,
-          ProgressConfig: PROGRESS, RecoveryConfig: RECOVERY, TrackConfig: TRACK, GateConfig: GATE}
+          ProgressConfig: PROGRESS, RecoveryConfig: RECOVERY, TrackConfig: TRACK, GateConfig: GATE,
+          NavigatorConfig: NAVIGATOR}
 BASES = {LocalMapConfig: SMALL_MAP, InflationConfig: None, GateConfig: GATE_BASE}
 
 
@@ -431,7 +548,17 @@ def test_every_field_has_an_entry() -> None:
     for table in TABLES.values():
         for entry in table.values():
             if isinstance(entry, CannotAlone):
-                assert entry.reason and entry.test in globals(), entry
+                assert entry.reason and _test_exists(entry.test), entry
+
+
+def _test_exists(name: str) -> bool:
+    """``name`` is a test of this file, or ``file.py::test`` of another test file."""
+    if "::" not in name:
+        return name in globals()
+    from pathlib import Path
+
+    file, _, test = name.partition("::")
+    return f"def {test}(" in (Path(__file__).parent / file).read_text()
 
 
 # -- NavigatorConfig: what it hands on (its fields reach the units through these) -------------------------
@@ -446,3 +573,4 @@ def test_the_navigator_config_hands_the_lidar_fields_to_the_mount() -> None:
     nav = NavigatorConfig(lidar_offset=0.4, lidar_y=-0.1, lidar_yaw=0.2, lidar_upside_down=True)
     assert nav.lidar_mount == PlanarMount(0.4, -0.1, 0.2, True)
     assert NavigatorConfig(control_rate=25.0).period == pytest.approx(0.04)
+
