@@ -297,3 +297,43 @@ def test_the_bench_seed_and_budget_reach_the_controller_of_the_trial() -> None:
     nav = _trial_navigator("mppi", {}, seed=11, budget=300)
     assert nav.controller.config.seed == 11 and nav.controller.config.sample_budget == 300
     assert nav.controller.config.samples == 299  # MPPI fills the budget, less the plan rollout
+
+
+# -- fake_lidar_node's parameters (the simulator over DDS) -----------------------------------------------
+_SIM_VALUES = {"world": "mpc_2", "goal_index": 0, "lidar.num_beams": 180, "lidar.dropout_prob": 0.1,
+               "lidar.upside_down": True, "lidar.mount_yaw": 0.5, "lidar.range_min": 0.3, "vehicle.max_steer": 0.4,
+               "plant.limit_scale": 0.5, "command_timeout": 1.5}
+
+
+def _sim_cases():
+    from uge_mpc_ros.param_meta import flat_settings
+    from uge_mpc_ros.sim.fake_lidar_config import FakeLidarParams
+
+    for name, s in flat_settings(FakeLidarParams).items():
+        if name == "goal_index":
+            continue  # mpc_1 has one goal: only 0 is valid (a wrong index is refused: test_fake_lidar_params.py)
+        default = s.default
+        if name in _SIM_VALUES:
+            value = _SIM_VALUES[name]
+        elif isinstance(default, bool):
+            value = not default
+        elif isinstance(default, str):
+            value = [c for c in s.meta.choice_list() or () if c != default][0] if s.meta.choices else default + "_2"
+        elif isinstance(default, int):
+            value = default + 1
+        else:
+            value = default * 1.5 if default else 0.05
+        yield pytest.param(name, s.path, value, id=f"{name}={value!r}")
+
+
+@pytest.mark.parametrize("name, path, value", list(_sim_cases()))
+def test_every_simulator_parameter_reaches_what_the_simulator_runs_with(name: str, path: tuple, value) -> None:
+    from uge_mpc_ros.sim.fake_lidar_config import setup
+
+    sim = setup({name: value})
+    before, after = flatten(setup({}).params), flatten(sim.params)
+    assert {k: v for k, v in after.items() if before[k] != v} == {path: value}
+    if path[0] in ("lidar", "vehicle", "plant") and path[1] != "mount_z":  # mount_z: TF only
+        assert getattr(getattr(sim, path[0]), path[1]) == value  # the core config the node builds
+    if name == "world":
+        assert sim.world.name == value

@@ -78,11 +78,7 @@ def _kept(c: Controller, p: Plan):
     return p.info["particle_controls"]  # UGE: the particles the separation kept
 
 
-def _candidates(c: Controller, p: Plan):
-    return p.candidates
-
-
-OBSERVE = {"plan": _plan, "rollouts": _rollouts, "kept": _kept, "candidates": _candidates}
+OBSERVE = {"plan": _plan, "rollouts": _rollouts, "kept": _kept}
 PRECONDITIONS = {"explored_best": lambda c, p: p.info["best_particle"] != 0}
 
 
