@@ -347,3 +347,26 @@ def test_the_cost_terms_of_the_chosen_plan_become_diagnostic_keys() -> None:
     plan.cost_terms = {"obstacle": 1.5, "goal": 20.0, "smoothness": 0.000123456789}
     assert cost_term_values(plan) == {"cost_obstacle": "1.5", "cost_goal": "20", "cost_smoothness": "0.000123457"}
     assert cost_term_values(None) == {}
+
+
+def test_the_goal_status_record_carries_every_field() -> None:
+    from uge_mpc_ros.ros.node_status import GoalStatus
+
+    status = GoalStatus("aborted", (4.5, -1.25), "stuck: no feasible plan")
+    record = json.loads(status.to_json(NS))
+    assert record == {"state": "aborted", "goal": [4.5, -1.25], "reason": "stuck: no feasible plan", "stamp_ns": NS}
+    assert set(record) == {f.name for f in fields(GoalStatus)} | {"stamp_ns"}  # a field added later is published
+    assert json.loads(GoalStatus().to_json(0))["goal"] is None
+
+
+def test_the_summary_window_figures_by_hand() -> None:
+    from uge_mpc_ros.ros.node_status import SummaryWindow
+
+    window = SummaryWindow()
+    for status, level, ms in (("driving", 0, 12.0), ("driving", 1, 40.0), ("stale_scan", 1, 3.0), ("stuck", 2, 7.0)):
+        window.add(status, level, ms)
+    assert window.take() == {"cycles": 4, "worst_level": 2, "compute_median_ms": 9.5, "compute_max_ms": 40.0,
+                             "statuses": {"driving": 2, "stale_scan": 1, "stuck": 1}}
+    empty = window.take()  # a new window
+    assert empty["cycles"] == 0 and empty["worst_level"] == 0 and empty["statuses"] == {}
+    assert math.isnan(empty["compute_median_ms"]) and math.isnan(empty["compute_max_ms"])
