@@ -179,6 +179,21 @@ def test_the_candidate_markers_rank_colour_and_place_every_trajectory() -> None:
         assert [m.color.r, m.color.g, m.color.b, m.color.a] == pytest.approx([rank[k], 1 - rank[k], 0.0, 0.8])
         assert [(p.x, p.y, p.z) for p in m.points] == [(x, y, 0.0) for x, y, _ in cands[k]]
         assert m.scale.x == pytest.approx(0.03) and m.pose.orientation.w == 1.0
+    # every field of a candidate's marker: the ones above, the rest at their defaults
+    first = {("header", "frame_id"): "odom", ("header", "stamp", "sec"): 3, ("header", "stamp", "nanosec"): 500_000_123,
+             ("ns",): "candidates", ("id",): 0, ("type",): lines[0].LINE_STRIP, ("action",): lines[0].ADD,
+             ("pose", "orientation", "w"): 1.0, ("scale", "x"): 0.03,
+             ("color", "r"): 1.0, ("color", "g"): 0.0, ("color", "b"): 0.0, ("color", "a"): 0.8}
+    for i, (x, y, _) in enumerate(cands[0]):
+        first.update({("points", i, "x"): x, ("points", i, "y"): y, ("points", i, "z"): 0.0})
+    check_every_leaf(lines[0], first, {
+        ("pose", "position"): "the points are in the frame", ("pose", "orientation", "x"): "identity",
+        ("pose", "orientation", "y"): "identity", ("pose", "orientation", "z"): "identity",
+        ("scale", "y"): "a line strip has a width only", ("scale", "z"): "a line strip has a width only",
+        ("lifetime",): "replaced by the next cycle's DELETEALL", ("frame_locked",): "drawn where planned",
+        ("colors",): "one colour per strip", ("texture_resource",): "no texture", ("texture",): "no texture",
+        ("uv_coordinates",): "no texture", ("text",): "no text", ("mesh_resource",): "no mesh",
+        ("mesh_file",): "no mesh", ("mesh_use_embedded_materials",): "no mesh"}, tol=1e-6)
     assert (plan.ns, plan.id, plan.type) == ("plan", 0, plan.LINE_STRIP) and plan.scale.x == pytest.approx(0.06)
     assert [(p.x, p.y) for p in plan.points] == [(0.0, 0.0), (0.5, 0.0), (1.0, 0.25)]
     assert [plan.color.r, plan.color.g, plan.color.b, plan.color.a] == pytest.approx([0.1, 0.3, 1.0, 1.0])
