@@ -430,6 +430,10 @@ def test_path_length_and_thinning_against_plain_loops() -> None:
             kept.append(path[-1, :2])
         np.testing.assert_array_equal(thin(path, spacing), np.array(kept) if spacing > 0 else path[:, :2])
     assert path_length(np.zeros((0, 2))) == 0.0 and path_length(np.ones((1, 2))) == 0.0
+    # "at least min_spacing": a point exactly that far from the last kept one is kept
+    line = np.array([[0, 0], [0.5, 0], [1.0, 0], [1.25, 0], [1.5, 0]])
+    np.testing.assert_array_equal(thin(line, 0.5), line[[0, 1, 2, 4]])
+    np.testing.assert_array_equal(thin(line, 0.75), line[[0, 2, 4]])  # the last point always kept
 
 
 @pytest.mark.parametrize("success, driven, shortest, expected", [
@@ -450,3 +454,111 @@ def test_mean_spl_skips_unknown_references_only() -> None:
     for bad in (0.0, -2.0, math.nan):
         with pytest.raises(ValueError):
             spl(True, 3.0, bad)
+
+
+# -- 1. costmap lookups and the footprint circles ------------------------------------------------------
+def test_point_cost_matches_a_plain_cell_lookup_on_edges_and_borders() -> None:
+    rng = np.random.default_rng(37)
+    occ = rng.random((6, 9)) < 0.4
+    res, origin = 0.25, (-1.0, 0.5)
+    for outside in (0.0, 1.0):
+        cm = Costmap(occ, res, origin, CircleFootprint((0.0,), 0.1), outside_cost=outside)
+        xs = np.concatenate([origin[0] + res * np.arange(-1, 11) * 1.0, rng.uniform(-2, 2, 30),
+                             [origin[0] + 9 * res, np.nextafter(origin[0] + 9 * res, 0.0)]])
+        ys = np.concatenate([origin[1] + res * np.arange(-1, 8) * 1.0, rng.uniform(0, 3, 30),
+                             [origin[1] + 6 * res, np.nextafter(origin[1] + 6 * res, 0.0)]])
+        gx, gy = np.meshgrid(xs, ys)
+        got = cm.point_cost(gx, gy)
+        for x, y, g in zip(gx.ravel(), gy.ravel(), got.ravel()):
+            # cell [origin + c res, origin + (c + 1) res): the lower and left edges belong to it
+            c = math.floor((x - origin[0]) / res)
+            r = math.floor((y - origin[1]) / res)
+            ref = float(occ[r, c]) if 0 <= r < 6 and 0 <= c < 9 else outside
+            assert g == ref, (x, y)
+
+
+def test_footprint_circles_cover_the_rectangle() -> None:
+    rng = np.random.default_rng(41)
+    for length, width, offset in ((0.8, 0.5, 0.25), (1.0, 1.0, 0.0), (2.3, 0.4, -0.3), (0.3, 0.9, 0.1)):
+        vehicle = VehicleConfig(length=length, width=width, footprint_offset=offset)
+        fp = CircleFootprint.covering(vehicle)
+        pts = np.column_stack([rng.uniform(offset - length / 2, offset + length / 2, 4000),
+                               rng.uniform(-width / 2, width / 2, 4000)])
+        corners = vehicle.footprint_corners()
+        pts = np.vstack([pts, corners, [[offset, width / 2], [offset, -width / 2]]])
+        centres = np.asarray(fp.offsets)
+        d = np.hypot(pts[:, :1] - centres[None, :], pts[:, 1:])
+        assert (d.min(axis=1) <= fp.radius + 1e-12).all()  # every point of the rectangle is covered
+        assert centres.min() >= offset - length / 2 and centres.max() <= offset + length / 2
+        # no bigger than needed: the corners are exactly on the end circles' rims
+        assert d[-6:-2].min(axis=1) == pytest.approx(np.full(4, fp.radius), rel=1e-12)
+
+
+# -- 1. world_check: the feasibility search's pieces -----------------------------------------------------
+def test_distance_field_matches_dijkstra_on_the_octile_grid() -> None:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    from uge_mpc_ros.world_check import _distance_field
+
+    rng = np.random.default_rng(43)
+    vehicle = VehicleConfig()
+    world = World("w", (0, 0, 6, 4), np.array([0.5, 0.5, 0]), np.array([[5.5, 3.5]]),
+                  circles=np.column_stack([rng.uniform(1, 5, 4), rng.uniform(0.5, 3.5, 4), rng.uniform(0.2, 0.5, 4)]))
+    res = 0.25
+    nx, ny = 24, 16
+    goal = np.array([5.5, 3.5])
+    margin = 0.3
+    got = _distance_field(world, vehicle, goal, margin, res, nx, ny)
+    # Documented: a cell is blocked when its centre is closer to an obstacle or wall than the
+    # rear axle's depth inside the footprint (+ margin) minus half a cell diagonal.
+    corners = vehicle.footprint_corners()
+    need = max(min(-corners[0, 0], corners[1, 0], vehicle.width / 2) + margin - res * math.sqrt(0.5), 0.0)
+    blocked = np.zeros((nx, ny), bool)
+    for i in range(nx):
+        for j in range(ny):
+            x, y = (i + 0.5) * res, (j + 0.5) * res
+            clearance = max(min(x, 6 - x, y, 4 - y), 0.0)
+            for cx, cy, r in world.circles:
+                clearance = min(clearance, max(math.hypot(x - cx, y - cy) - r, 0.0))
+            blocked[i, j] = clearance <= need
+    gi, gj = int(goal[0] / res), int(goal[1] / res)
+    # Dijkstra over the free cells (the blocked set as the field reports it), 8-connected.
+    idx = np.arange(nx * ny).reshape(nx, ny)
+    rows, cols, w = [], [], []
+    for i in range(nx):
+        for j in range(ny):
+            if blocked[i, j] and (i, j) != (gi, gj):
+                continue
+            for di in (-1, 0, 1):
+                for dj in (-1, 0, 1):
+                    a, b = i + di, j + dj
+                    if (di or dj) and 0 <= a < nx and 0 <= b < ny and not (blocked[a, b] and (a, b) != (gi, gj)):
+                        rows.append(idx[i, j])
+                        cols.append(idx[a, b])
+                        w.append(res * math.hypot(di, dj))
+    graph = coo_matrix((w, (rows, cols)), shape=(nx * ny, nx * ny)).tocsr()
+    ref = dijkstra(graph, indices=idx[gi, gj]).reshape(nx, ny)
+    assert 60 < blocked.sum() < nx * ny - 100
+    np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12)  # inf where blocked or cut off
+
+
+def test_search_primitives_are_constant_curvature_arcs() -> None:
+    from uge_mpc_ros.world_check import _primitives
+
+    vehicle = VehicleConfig()
+    prims = _primitives(vehicle, 0.5, 0.1, 5)
+    kappas = np.linspace(-1, 1, 5) / vehicle.min_turn_radius
+    for j, k in enumerate(kappas):
+        # integrate x' = cos th, y' = sin th, th' = k in fine steps (midpoint rule)
+        s_end = prims[j, :, 3]
+        n = 20000
+        h = s_end[-1] / n
+        th = k * (np.arange(n) + 0.5) * h
+        x = np.concatenate([[0.0], np.cumsum(np.cos(th) * h)])
+        y = np.concatenate([[0.0], np.cumsum(np.sin(th) * h)])
+        at = np.round(s_end / h).astype(int)
+        np.testing.assert_allclose(prims[j, :, 0], x[at], atol=1e-8)
+        np.testing.assert_allclose(prims[j, :, 1], y[at], atol=1e-8)
+        np.testing.assert_allclose(prims[j, :, 2], k * s_end, atol=1e-12)
+    np.testing.assert_allclose(prims[0, :, 3], np.linspace(0.1, 0.5, 5))  # the last sample is the step
