@@ -226,3 +226,38 @@ def test_feasible_step_against_the_plain_rules() -> None:
     np.testing.assert_allclose(lowered.feasible_step(np.array([3.0, 0.0]), np.array([3.0, 0.0]), 0.1), [2.6, 0.0])
     # A stop ends at exactly 0.0.
     assert lowered.feasible_step(np.array([0.2, 0.0]), np.zeros(2), 0.05)[0] == 0.0
+
+
+# -- the simulated plant: first-order lag behind the rate limits ------------------------------------
+def test_plant_matches_a_plain_loop_of_lag_rate_limits_and_euler() -> None:
+    from uge_mpc_ros.plant import ActuatorPlant, PlantConfig
+
+    rng = np.random.default_rng(233)
+    vehicle = VehicleConfig(v_min=-1.0, allow_reverse=True, max_accel=2.0, max_decel=3.0, max_steer_rate=2.0)
+    for config in (PlantConfig(), PlantConfig(limit_scale=0.5), PlantConfig.ideal(),
+                   PlantConfig(speed_tau=0.0, steer_tau=0.3)):
+        plant = ActuatorPlant(vehicle, DT, config, state=np.array([1.0, -1.0, 3.0]))
+        state, v, d = [1.0, -1.0, 3.0], 0.0, 0.0
+        scale = config.limit_scale
+        for step in range(60):
+            command = (float(rng.uniform(-2, 5)), float(rng.uniform(-0.8, 0.8))) if step % 10 == 0 else command
+            tv = min(max(command[0], vehicle.speed_low), vehicle.v_max)
+            td = min(max(command[1], -vehicle.max_steer), vehicle.max_steer)
+            # first-order lag over dt, exact for a held target
+            nv = tv if config.speed_tau == 0 else v + (tv - v) * (1 - math.exp(-DT / config.speed_tau))
+            nd = td if config.steer_tau == 0 else d + (td - d) * (1 - math.exp(-DT / config.steer_tau))
+            if config.rate_limits:
+                lo, hi = simulated_speed_range(v, DT, vehicle.max_accel * scale, vehicle.max_decel * scale, 400)
+                nv = min(max(nv, lo), hi)
+                rate = vehicle.max_steer_rate * scale * DT
+                nd = min(max(nd, d - rate), d + rate)
+            nv = tv if abs(tv - nv) < 1e-3 else nv  # the deadband snap
+            nd = td if abs(td - nd) < 1e-3 else nd
+            v = min(max(nv, vehicle.speed_low), vehicle.v_max)
+            d = min(max(nd, -vehicle.max_steer), vehicle.max_steer)
+            state = list(euler_step(state, (v, d), DT, vehicle.wheelbase))
+            got = plant.step(np.array(command))
+            assert plant.actual == pytest.approx([v, d], abs=1e-4), (config, step)
+            v, d = float(plant.actual[0]), float(plant.actual[1])  # no drift of the sub-step error
+            assert got == pytest.approx(state, abs=1e-3)
+            state = [float(s) for s in got]

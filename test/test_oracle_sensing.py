@@ -282,3 +282,24 @@ def test_an_upside_down_mount_marks_the_return_where_the_rotated_beam_points() -
         ox, oy = lm.origin_cell
         assert lm.log_odds[math.floor(hy / 0.1) - oy, math.floor(hx / 0.1) - ox] > 0
         assert (lm.log_odds > 0).sum() == 1
+
+
+def test_a_returns_own_ray_never_clears_the_returns_cell() -> None:
+    """'Free space up to (not including) each return': with one beam on a fresh map, the
+    return's cell holds exactly one hit, at every beam angle, and is occupied after one scan.
+    Found by the oracles (session 10): the ray was sampled up to range - resolution, and on a
+    diagonal beam the last sample can still lie in the return's cell (a cell's diagonal is 1.41
+    cells), so about 2 % of them (32 of 1400 over 0-90 deg and 1.0-1.1 m) got hit + miss = 0.5 =
+    occupied_log_odds: not occupied after their first scan, while an axis-aligned one is."""
+    cfg = LocalMapConfig(size=12.0, resolution=0.1)
+    bad = []
+    for a in np.linspace(0.01, math.pi / 2 - 0.01, 60):
+        for r in np.linspace(1.0, 1.1, 7):
+            lm = RollingCostmap(cfg)
+            lm.update(np.array([0.05, 0.05, 0.0]), np.array([r]), float(a), 0.01, 0.15, 10.0, 0.0)
+            hx, hy = 0.05 + r * math.cos(a), 0.05 + r * math.sin(a)
+            ox, oy = lm.origin_cell
+            cell = (math.floor(hy / 0.1) - oy, math.floor(hx / 0.1) - ox)
+            if not (lm.log_odds[cell] == pytest.approx(cfg.hit_log_odds) and lm.occupied[cell]):
+                bad.append((round(float(a), 4), round(float(r), 4)))
+    assert bad == []

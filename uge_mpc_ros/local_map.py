@@ -145,6 +145,12 @@ class RollingCostmap:
         along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
         px = sx + np.cos(angles)[:, None] * steps[None, :]
         py = sy + np.sin(angles)[:, None] * steps[None, :]
+        # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
+        # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
+        b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
+        own = (np.floor(px[b, k] / res) == np.floor((sx + np.cos(angles[b]) * ranges[b]) / res)) & (
+            np.floor(py[b, k] / res) == np.floor((sy + np.sin(angles[b]) * ranges[b]) / res))
+        along[b[own], k[own]] = False
         self._add(px[along], py[along], cfg.miss_log_odds)
         if stats.hits:
             self._add(sx + np.cos(angles[hit]) * ranges[hit], sy + np.sin(angles[hit]) * ranges[hit],
