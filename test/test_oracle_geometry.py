@@ -562,3 +562,56 @@ def test_search_primitives_are_constant_curvature_arcs() -> None:
         np.testing.assert_allclose(prims[j, :, 1], y[at], atol=1e-8)
         np.testing.assert_allclose(prims[j, :, 2], k * s_end, atol=1e-12)
     np.testing.assert_allclose(prims[0, :, 3], np.linspace(0.1, 0.5, 5))  # the last sample is the step
+
+
+def test_footprint_cost_matches_a_per_circle_brute_force() -> None:
+    """Documented: the cost of a footprint is the largest cost of its circles, each read in the
+    cell its centre falls in: 1 at clearance <= 0 (clearance = the cell's distance to the
+    nearest occupied cell less the circle radius), inscribed_cost x exp(-scaling x clearance)
+    below the inflation radius, 0 from it on, and outside_cost outside the grid."""
+    from uge_mpc_ros.costmap import InflationConfig
+
+    rng = np.random.default_rng(47)
+    occ = rng.random((30, 40)) < 0.03
+    res, origin = 0.1, np.array([-1.0, -0.5])
+    vehicle = VehicleConfig()
+    fp = CircleFootprint.covering(vehicle)
+    infl = InflationConfig(inflation_radius=0.4, cost_scaling=3.0, inscribed_cost=0.8)
+    cells = np.argwhere(occ)
+    for outside in (0.0, 1.0):
+        cm = Costmap(occ, res, origin, fp, infl, outside_cost=outside)
+        states = np.column_stack([rng.uniform(-1.5, 3.5, 300), rng.uniform(-1.0, 3.0, 300),
+                                  rng.uniform(-math.pi, math.pi, 300)])
+        states[:4] = [[0.0, 0.0, 0.0], [1.0, 1.0, math.pi / 2], [-0.75, 0.25, math.pi], [2.0, 2.0, -math.pi / 2]]
+        fast, ref_np = cm.footprint_cost(states), cm.footprint_cost_numpy(states)
+        for s, got, got_np in zip(states, fast, ref_np):
+            worst = 0.0
+            for off in fp.offsets:
+                x, y = s[0] + off * math.cos(s[2]), s[1] + off * math.sin(s[2])
+                c, r = math.floor((x - origin[0]) / res), math.floor((y - origin[1]) / res)
+                if not (0 <= r < 30 and 0 <= c < 40):
+                    cost = outside
+                elif occ[r, c]:
+                    cost = 1.0
+                else:
+                    dist = max(np.hypot(cells[:, 0] - r, cells[:, 1] - c).min() * res - 0.5 * res, 0.0)
+                    clearance = dist - fp.radius
+                    if clearance <= 0:
+                        cost = 1.0
+                    elif clearance < infl.inflation_radius:
+                        cost = infl.inscribed_cost * math.exp(-infl.cost_scaling * clearance)
+                    else:
+                        cost = 0.0
+                worst = max(worst, cost)
+            assert got == pytest.approx(worst, abs=1e-12) and got_np == pytest.approx(worst, abs=1e-12), s
+    # The inflation edge: clearance exactly at the radius costs 0 (strictly below costs > 0).
+    one = np.zeros((1, 41), bool)
+    one[0, 0] = True
+    cm = Costmap(one, 0.25, (0.0, 0.0), CircleFootprint((0.0,), 0.125),
+                 InflationConfig(inflation_radius=0.5, cost_scaling=1.0, inscribed_cost=0.5), outside_cost=0.0)
+    # Cells of 0.25 m, cell 0 occupied, circle radius 0.125 (all exact in binary). Cell 1: distance
+    # 0.125, clearance 0: lethal. Cell 2: clearance 0.25: 0.5 exp(-0.25). Cell 3: clearance 0.5,
+    # exactly the inflation radius: 0.
+    xs = np.array([0.3, 0.55, 0.8, 0.875])
+    got = cm.footprint_cost(np.column_stack([xs, np.full(4, 0.1), np.zeros(4)]))
+    np.testing.assert_allclose(got, [1.0, 0.5 * math.exp(-0.25), 0.0, 0.0], atol=1e-12)
