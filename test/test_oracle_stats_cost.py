@@ -202,8 +202,10 @@ def strip(marked=()) -> Costmap:
     return Costmap(occ, 0.1, (0.0, -0.5), POINT, InflationConfig(inflation_radius=0.0), outside_cost=0.0)
 
 
-def hand_cost(xs, controls, marked, goal_x, cfg: CostConfig, previous=None) -> tuple[float, bool, bool, int]:
-    """Walk the states one by one, as the paper's definition reads."""
+def hand_cost(xs, controls, marked, goal_x, cfg: CostConfig, previous=None,
+              decel: float = math.inf) -> tuple[float, bool, bool, int]:
+    """Walk the states one by one, as the paper's definition reads (and the braking clearance:
+    the cell one stopping distance v^2 / (2 decel) ahead of x_t, behind when reversing)."""
     total, collided, reached, end = 0.0, False, False, len(xs) - 1
     frozen = None
     for t, x in enumerate(xs):
@@ -220,6 +222,10 @@ def hand_cost(xs, controls, marked, goal_x, cfg: CostConfig, previous=None) -> t
             u_prev = (controls[t - 2] if t >= 2 else (previous if previous is not None else controls[0]))
             change = np.asarray(controls[t - 1]) - np.asarray(u_prev)
             state_cost += cfg.lambda_u * float(change @ change)
+            v = float(controls[t - 1][0])
+            if math.isfinite(decel):
+                ahead = x + math.copysign(v * v / (2 * decel), v)
+                state_cost += cfg.lambda_brake * (math.floor(ahead / 0.1) in marked and 0 <= ahead < 6.0)
         total += state_cost
         if frozen is None and dist <= cfg.goal_radius:
             reached, end = True, t
@@ -256,8 +262,11 @@ def test_cost_terms_and_rules_match_a_step_by_step_hand_enumeration(xs, marked, 
 
 def test_random_batches_match_the_hand_enumeration() -> None:
     rng = np.random.default_rng(337)
-    cfg = CostConfig(lambda_obs=10.0, lambda_dist=1.5, lambda_u=0.7, c_collided=3.0, goal_radius=0.3)
-    for _ in range(20):
+    cfg = CostConfig(lambda_obs=10.0, lambda_dist=1.5, lambda_u=0.7, c_collided=3.0, goal_radius=0.3,
+                     lambda_brake=4.0)
+    braking_seen = 0
+    for trial in range(20):
+        decel = math.inf if trial % 4 == 0 else 2.5
         marked = tuple(int(c) for c in rng.choice(60, int(rng.integers(0, 4)), replace=False))
         goal_x = float(rng.uniform(0, 6))
         xs = np.clip(np.cumsum(rng.normal(0.1, 0.25, (16, 9)), axis=1), 0.001, 5.999)
@@ -265,8 +274,11 @@ def test_random_batches_match_the_hand_enumeration() -> None:
         states = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], axis=-1)
         previous = rng.normal(0, 1, 2)
         res = trajectory_cost(states, controls, strip(marked), np.array([goal_x, 0.0]), cfg,
-                              previous_command=previous)
+                              previous_command=previous, braking_decel=decel)
         for b in range(16):
-            total, collided, reached, end = hand_cost(list(xs[b]), controls[b], set(marked), goal_x, cfg, previous)
+            total, collided, reached, end = hand_cost(list(xs[b]), controls[b], set(marked), goal_x, cfg, previous,
+                                                      decel)
             assert float(res.total[b]) == pytest.approx(total, rel=1e-10)
             assert (bool(res.collided[b]), bool(res.reached[b]), int(res.end_index[b])) == (collided, reached, end)
+            braking_seen += total != hand_cost(list(xs[b]), controls[b], set(marked), goal_x, cfg, previous)[0]
+    assert braking_seen >= 5  # the braking clearance did cost something in some rows
