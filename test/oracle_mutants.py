@@ -44,11 +44,21 @@ MUTANTS: dict[str, tuple[str, str, str, str]] = {
            "i = np.arange(start, min(start + _CHUNK, n - 3))[:, None]", G),
     "p2": ("uge_mpc_ros/path_metrics.py", "(u >= 0) & (u < 1)", "(u >= 0) & (u <= 1)", G),
     "p3": ("uge_mpc_ros/path_metrics.py", "(t >= 0) & (t < 1)", "(t > 0) & (t < 1)", G),
+    # p4 is equivalent: adjacent segments meet only at their shared vertex, which is the first
+    # one's excluded end (t = 1 exactly, as r_i is the same float difference), or overlap collinearly.
     "p4": ("uge_mpc_ros/path_metrics.py", "later = j >= i + 2", "later = j >= i + 1", G),
     "p5": ("uge_mpc_ros/path_metrics.py", "return float(shortest / max(driven, shortest))",
            "return float(shortest / driven)", G),
     "p6": ("uge_mpc_ros/path_metrics.py", ">= min_spacing:", "> min_spacing:", G),
     "p7": ("uge_mpc_ros/odometry.py", "    beta = 0.5 * turn\n", "    beta = turn\n", G),
+    "g10": ("uge_mpc_ros/costmap.py", "clearance < infl.inflation_radius,", "clearance <= infl.inflation_radius,", G),
+    "g11": ("uge_mpc_ros/costmap.py", "(row >= 1) & (row <= self.height)", "(row >= 1) & (row < self.height)", G),
+    "g12": ("uge_mpc_ros/world_check.py", "need = max(inner + margin - res * math.sqrt(0.5), 0.0)",
+            "need = max(inner - res * math.sqrt(0.5), 0.0)", G),
+    "g13": ("uge_mpc_ros/world_check.py", "dy = np.where(kappa == 0, 0.0, (1 - np.cos(ks)) / safe)",
+            "dy = np.where(kappa == 0, 0.0, (1 - np.cos(ks)) / (2 * safe))", G),
+    "g14": ("uge_mpc_ros/costmap.py", "return cls(offsets, math.hypot(spacing / 2, vehicle.width / 2))",
+            "return cls(offsets, math.hypot(spacing / 2, vehicle.width / 2) * 0.99)", G),
     "f1": ("uge_mpc_ros/ros/conversions.py", "1.0 - 2.0 * (y * y + z * z))", "1.0 - 2.0 * (x * x + z * z))", F),
     "f2": ("uge_mpc_ros/frames.py", "cr * cp * sy - sr * sp * cy", "cr * cp * sy + sr * sp * cy", F),
     "f3": ("uge_mpc_ros/frames.py", "[2 * (x * z - y * w), 2 * (y * z + x * w)",
@@ -71,6 +81,7 @@ MUTANTS: dict[str, tuple[str, str, str, str]] = {
     "s6": ("uge_mpc_ros/local_map.py", "along = (steps[None, :] <= free_len[:, None])",
            "along = (steps[None, :] < free_len[:, None] - 0.5 * res)", S),
     "s7": ("uge_mpc_ros/frames.py", "sign = -1.0 if self.mirrored else 1.0", "sign = 1.0", S),
+    "s8": ("uge_mpc_ros/local_map.py", "        along[b[own], k[own]] = False\n", "", S),
     "d1": ("uge_mpc_ros/kernels.py", "        x += vdt * math.cos(th)\n        y += vdt * math.sin(th)\n"
            "        th += v * math.tan(controls[b, t, 1]) * (dt / wheelbase)\n        out[b, t + 1, 0]",
            "        th += v * math.tan(controls[b, t, 1]) * (dt / wheelbase)\n        x += vdt * math.cos(th)\n"
@@ -88,6 +99,8 @@ MUTANTS: dict[str, tuple[str, str, str, str]] = {
            "np.clip(_limited(previous, target, rates), self.lower,", D),
     "d9": ("uge_mpc_ros/kernels.py", "            up = accel_dv * (1.0 + pv / decel_dv)",
            "            up = accel_dv * (1.0 - pv / decel_dv)", D),
+    "d10": ("uge_mpc_ros/plant.py", "return error if tau == 0.0 else error * (1.0 - math.exp(-dt / tau))",
+            "return error if tau == 0.0 else error * dt / tau", D),
     "c1": ("uge_mpc_ros/stats.py", "centre = (p + z * z / (2 * n))", "centre = (p + z * z / n)", C),
     "c2": ("uge_mpc_ros/stats.py", "for i in range(k + 1)) / 2**n", "for i in range(k)) / 2**n", C),
     "c3": ("uge_mpc_ros/stats.py", "return min(1.0, 2 * tail)", "return 2 * tail", C),
@@ -98,6 +111,8 @@ MUTANTS: dict[str, tuple[str, str, str, str]] = {
     "c8": ("uge_mpc_ros/cost.py", "in_goal = inputs.straight <= goal_radius", "in_goal = inputs.straight < goal_radius", C),
     "c9": ("uge_mpc_ros/cost.py", "first = controls[:, :1] if previous is None else",
            "first = np.zeros_like(controls[:, :1]) if previous is None else", C),
+    "c11": ("uge_mpc_ros/cost.py", "reach = np.sign(speed) * speed ** 2 / (2.0 * self.decel)",
+            "reach = speed ** 2 / (2.0 * self.decel)", C),
     "c10": ("uge_mpc_ros/stats.py", "shared = [key for key in a if key in b]", "shared = list(a)", C),
 }
 

@@ -224,6 +224,13 @@ def test_feasible_step_against_the_plain_rules() -> None:
     # A command in force above a lowered v_max comes down at max_decel, not in one step.
     lowered = ActuatorModel(VehicleConfig(v_max=2.0), DT)
     np.testing.assert_allclose(lowered.feasible_step(np.array([3.0, 0.0]), np.array([3.0, 0.0]), 0.1), [2.6, 0.0])
+    # ... and so do a reverse speed below a raised v_min and a steering beyond a lowered max_steer.
+    narrow = ActuatorModel(VehicleConfig(v_min=-0.5, allow_reverse=True, max_steer=0.3, max_decel=4.0,
+                                         max_steer_rate=3.0), DT)
+    np.testing.assert_allclose(narrow.feasible_step(np.array([-1.0, -0.6]), np.array([-1.0, -0.6]), 0.05),
+                               [-0.8, -0.45], atol=1e-12)
+    np.testing.assert_allclose(narrow.feasible_step(np.array([0.1, 0.5]), np.array([0.1, 0.5]), 0.05),
+                               [0.1, 0.35], atol=1e-12)
     # A stop ends at exactly 0.0.
     assert lowered.feasible_step(np.array([0.2, 0.0]), np.zeros(2), 0.05)[0] == 0.0
 
