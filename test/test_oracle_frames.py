@@ -231,3 +231,122 @@ def test_history_interpolation_matches_scipy_slerp_and_linear_position() -> None
     hist.append(0, np.array([0, 0, math.radians(179)]))
     hist.append(100, np.array([1, 0, math.radians(-179)]))
     assert ang_diff(hist.at(50)[2], math.pi) < 1e-12
+
+
+# -- odometry tracks: gaps, jumps and their confirmation ------------------------------------------------
+class ReferenceTracker:
+    """The module docstring's rules, as a list-based model: a pose the vehicle could not reach
+    in the time since the newest one (speed and turn rate, plus margins; the turn the short way)
+    is refused until ``confirm`` mutually reachable messages agree, which start a new track at
+    the first of them; a gap longer than ``gap_s`` starts one too; an older stamp is refused."""
+
+    def __init__(self, c) -> None:
+        self.c, self.hist, self.pending, self.track = c, [], [], 0
+
+    def ok(self, a, b) -> bool:
+        dt = max(b[0] - a[0], 0) / 1e9
+        dist = math.dist(a[1][:2], b[1][:2])
+        turn = abs(math.remainder(b[1][2] - a[1][2], 2 * math.pi))
+        return dist <= self.c.speed_max * dt + self.c.jump_margin_m and turn <= self.c.yaw_rate_max * dt + self.c.jump_margin_rad
+
+    def accept(self, t: int, p) -> str:
+        msg = (t, p)
+        if not self.hist:
+            self.hist, self.pending, self.track = [msg], [], self.track + 1
+            return "new"
+        if t < self.hist[-1][0] or (self.pending and t < self.pending[-1][0]):
+            return "refused"  # older than the newest message, accepted or awaiting confirmation
+        if (t - self.hist[-1][0]) / 1e9 > self.c.gap_s:
+            self.hist, self.pending, self.track = [msg], [], self.track + 1
+            return "new"
+        if self.ok(self.hist[-1], msg):
+            self.pending = []
+            if t == self.hist[-1][0]:
+                self.hist.pop()  # the same stamp again: the newer message wins
+            self.hist.append(msg)
+            return "accepted"
+        self.pending = self.pending + [msg] if self.pending and self.ok(self.pending[-1], msg) else [msg]
+        if len(self.pending) < self.c.confirm:
+            return "refused"
+        hist = []
+        for m in self.pending:  # same stamps in the confirmation: the newer message wins
+            if hist and hist[-1][0] == m[0]:
+                hist.pop()
+            hist.append(m)
+        self.hist, self.pending, self.track = hist, [], self.track + 1
+        return "new"
+
+
+def test_odometry_tracker_matches_the_reference_model_on_random_streams() -> None:
+    from uge_mpc_ros.odometry import OdometryTracker, TrackConfig
+
+    rng = np.random.default_rng(73)
+    config = TrackConfig(span_s=50.0, capacity=100_000, gap_s=0.5, speed_max=4.0, yaw_rate_max=2.0,
+                         jump_margin_m=1.0, jump_margin_rad=0.5, confirm=3)
+    kinds = set()
+    for _ in range(40):
+        tracker, ref = OdometryTracker(config), ReferenceTracker(config)
+        t, pose = 0, np.zeros(3)
+        for _ in range(60):
+            r = rng.random()
+            if r < 0.06:
+                dt = int(rng.choice([-20_000_000, 0, 500_000_000, 500_000_001, 700_000_000]))
+            else:
+                dt = int(rng.integers(10_000_000, 100_000_000))
+            if r > 0.9:  # a relocation: far away, or turned round
+                pose = pose + np.array([*rng.uniform(-4, 4, 2), rng.uniform(-math.pi, math.pi)])
+            else:
+                pose = pose + np.array([*rng.normal(0, 0.1, 2), rng.normal(0, 0.1)])
+            pose[2] = math.remainder(pose[2], 2 * math.pi)
+            t = max(t + dt, 0)
+            before = tracker.track
+            v = tracker.accept(t, pose.copy())
+            got = "refused" if v.refused else ("new" if tracker.track != before else "accepted")
+            assert (v.new_track is not None) == (got == "new" and before > 0)  # the first track has no reason
+            want = ref.accept(t, pose.copy())
+            assert got == want, (t, pose)
+            assert tracker.track == ref.track
+            np.testing.assert_array_equal(tracker.history.stamps, [m[0] for m in ref.hist])
+            assert (np.diff(tracker.history.stamps) > 0).all()  # the binary searches need it
+            kinds.add(want)
+    assert kinds == {"new", "refused", "accepted"}
+
+
+def test_odometry_reachability_and_gap_limits_are_inclusive() -> None:
+    from uge_mpc_ros.odometry import OdometryTracker, TrackConfig
+
+    config = TrackConfig(gap_s=0.5, speed_max=4.0, yaw_rate_max=2.0, jump_margin_m=1.0, jump_margin_rad=0.5)
+    quarter = 250_000_000  # 0.25 s: 4 m/s x 0.25 s + 1 m = exactly 2 m
+    for x, jump in ((2.0, False), (float(np.nextafter(2.0, 3.0)), True)):
+        tr = OdometryTracker(config)
+        tr.accept(0, np.zeros(3))
+        assert (tr.accept(quarter, np.array([x, 0.0, 0.0])).refused is not None) is jump
+    for yaw, jump in ((0.999999, False), (1.000001, True), (-0.999999, False), (-1.000001, True)):
+        tr = OdometryTracker(config)
+        tr.accept(0, np.array([0.0, 0.0, math.pi - 0.2]))  # turning across +-pi: the short way
+        target = math.remainder(math.pi - 0.2 + yaw, 2 * math.pi)
+        assert (tr.accept(quarter, np.array([0.0, 0.0, target])).refused is not None) is jump, yaw
+    for gap, new in ((500_000_000, False), (500_000_001, True)):
+        tr = OdometryTracker(config)
+        tr.accept(0, np.zeros(3))
+        assert (tr.accept(gap, np.zeros(3)).new_track is not None) is new
+
+
+def test_a_message_older_than_a_pending_jump_is_out_of_order() -> None:
+    """Found by the reference model (session 10): while a jump awaited confirmation, a message
+    older than the pending ones (but newer than the last accepted) was taken into the
+    confirmation (a step back in time reads as no motion), and the new track's history came out
+    with its stamps out of order, so its binary-search lookups returned wrong poses."""
+    from uge_mpc_ros.odometry import OdometryTracker, TrackConfig
+
+    ms = 1_000_000
+    tr = OdometryTracker(TrackConfig(confirm=3))
+    tr.accept(1000 * ms, np.zeros(3))
+    far = np.array([30.0, 0.0, 0.0])
+    assert "jump" in tr.accept(1050 * ms, far).refused
+    assert "jump" in tr.accept(1080 * ms, far).refused
+    refused = tr.accept(1060 * ms, far).refused  # older than the newest pending message
+    assert refused is not None and "out of order" in refused
+    assert tr.accept(1100 * ms, far).new_track is not None  # the third of 1050, 1080, 1100
+    np.testing.assert_array_equal(tr.history.stamps, [1050 * ms, 1080 * ms, 1100 * ms])
+    np.testing.assert_array_equal(tr.pose_at(1090 * ms, hold_ns=0), far)
