@@ -350,3 +350,20 @@ def test_a_message_older_than_a_pending_jump_is_out_of_order() -> None:
     assert tr.accept(1100 * ms, far).new_track is not None  # the third of 1050, 1080, 1100
     np.testing.assert_array_equal(tr.history.stamps, [1050 * ms, 1080 * ms, 1100 * ms])
     np.testing.assert_array_equal(tr.pose_at(1090 * ms, hold_ns=0), far)
+
+
+def test_a_jump_is_confirmed_by_consecutive_messages_each_reachable_from_the_one_before() -> None:
+    from uge_mpc_ros.odometry import OdometryTracker, TrackConfig
+
+    ms = 1_000_000
+    tr = OdometryTracker(TrackConfig(confirm=3, speed_max=4.0, jump_margin_m=1.0))
+    tr.accept(0, np.zeros(3))
+    assert tr.accept(10 * ms, np.array([30.0, 0.0, 0.0])).refused  # A: a jump
+    assert tr.accept(20 * ms, np.array([30.9, 0.0, 0.0])).refused  # B: 0.9 m from A, agrees
+    # C: 0.8 m from A but 1.7 m from B (bound 1.04 m): it agrees with A only, so the
+    # confirmation starts again at C instead of completing A, B, C.
+    v = tr.accept(30 * ms, np.array([29.2, 0.0, 0.0]))
+    assert v.refused is not None and v.new_track is None and tr.jump_pending_since == 30 * ms
+    assert tr.accept(40 * ms, np.array([29.2, 0.0, 0.0])).refused
+    assert tr.accept(50 * ms, np.array([29.2, 0.0, 0.0])).new_track is not None  # C and two more
+    np.testing.assert_array_equal(tr.history.stamps, [30 * ms, 40 * ms, 50 * ms])
