@@ -265,7 +265,6 @@ def test_rasterize_matches_a_per_cell_brute_force() -> None:
         got, origin = rasterize(bounds, circles, polys, res, margin=0.3)
         ref, ref_origin = brute_raster(bounds, circles, polys, res, 0.3)
         np.testing.assert_array_equal(origin, ref_origin)
-        # A cell whose centre is within 1e-9 of the threshold may go either way by rounding.
         mismatch = np.argwhere(got != ref)
         assert len(mismatch) == 0, mismatch[:5]
 
