@@ -105,11 +105,14 @@ class Costmap:
         self.cost_to_go_cache: tuple | None = None
 
     def _distance_field(self, occupied: np.ndarray) -> np.ndarray:
-        """Metres from each cell centre to the nearest occupied cell's edge (0 inside obstacles)."""
+        """Metres from each cell centre to the nearest occupied cell's centre, less half a cell (0 inside
+        obstacles): the edge of that cell's inscribed disc. Exact to the cell's side along the grid axes;
+        towards a corner it is up to (sqrt 2 - 1) / 2 of a cell more than the distance to the square
+        (1 cm at 5 cm cells), which the inflation margin covers."""
         if not occupied.any():
             return np.full(occupied.shape, np.inf)
         centre_dist = ndimage.distance_transform_edt(~occupied) * self.resolution
-        # From centre-to-centre to centre-to-edge: an occupied cell extends half a cell.
+        # Centre-to-centre less half a cell (see the docstring for the corner case).
         return np.where(occupied, 0.0, np.maximum(centre_dist - 0.5 * self.resolution, 0.0))
 
     def _padded_circle_cost(self) -> np.ndarray:
