@@ -108,7 +108,7 @@ class Costmap:
         """Metres from each cell centre to the nearest occupied cell's centre, less half a cell (0 inside
         obstacles): the edge of that cell's inscribed disc. Exact to the cell's side along the grid axes;
         towards a corner it is up to (sqrt 2 - 1) / 2 of a cell more than the distance to the square
-        (1 cm at 5 cm cells), which the inflation margin covers."""
+        (1 cm at 5 cm cells)."""
         if not occupied.any():
             return np.full(occupied.shape, np.inf)
         centre_dist = ndimage.distance_transform_edt(~occupied) * self.resolution
