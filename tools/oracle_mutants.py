@@ -6,8 +6,8 @@ Not collected by pytest (no ``test_`` prefix). The list was written by the autho
 oracles, so it says that the oracles react to the bug classes they were built for, not that a
 blind list finds no survivor. Run from the repository root:
 
-    .venv/bin/python test/oracle_mutants.py --copy /tmp/oracle_mut          # all
-    .venv/bin/python test/oracle_mutants.py --copy /tmp/oracle_mut g3 s2    # some
+    .venv/bin/python tools/oracle_mutants.py --copy /tmp/oracle_mut          # all
+    .venv/bin/python tools/oracle_mutants.py --copy /tmp/oracle_mut g3 s2    # some
 """
 
 from __future__ import annotations
