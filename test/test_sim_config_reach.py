@@ -74,11 +74,14 @@ def _kept(config: SimConfig) -> int:
     return len(_run(config).plans)
 
 
+def _timing_by_hand(config: SimConfig) -> tuple:
+    periods = round(config.time_limit / config.control_period)
+    return periods, periods * config.substeps + 1  # one state per model step, and the start
+
+
 REACH = {
-    "control_period": (0.2, _timing, lambda c: (round(c.time_limit / c.control_period),
-                                                round(c.time_limit / c.control_period) * c.substeps + 1)),
-    "model_dt": (0.025, _timing, lambda c: (round(c.time_limit / c.control_period),
-                                            round(c.time_limit / c.control_period) * c.substeps + 1)),
+    "control_period": (0.2, _timing, _timing_by_hand),
+    "model_dt": (0.025, _timing, _timing_by_hand),
     "time_limit": (0.5, _timing, None),
     "lidar": (LidarConfig(mount_x=0.1), _navigator, None),
     "local_map": (LocalMapConfig(size=6.0, resolution=0.1), _navigator, None),

@@ -143,18 +143,20 @@ class RollingCostmap:
         free_len = np.minimum(free_len, range_max)
         steps = np.arange(0.0, range_max, 0.5 * res)
         along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
-        px = sx + np.cos(angles)[:, None] * steps[None, :]
-        py = sy + np.sin(angles)[:, None] * steps[None, :]
+        cos, sin = np.cos(angles), np.sin(angles)
+        px = sx + cos[:, None] * steps[None, :]
+        py = sy + sin[:, None] * steps[None, :]
+        hit_range = np.where(hit, ranges, 0.0)  # the returns' end points (0 m for the other beams)
+        end_x, end_y = sx + cos * hit_range, sy + sin * hit_range
         # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
         # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
         b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
-        own = (np.floor(px[b, k] / res) == np.floor((sx + np.cos(angles[b]) * ranges[b]) / res)) & (
-            np.floor(py[b, k] / res) == np.floor((sy + np.sin(angles[b]) * ranges[b]) / res))
+        own = (np.floor(px[b, k] / res) == np.floor(end_x[b] / res)) & (
+            np.floor(py[b, k] / res) == np.floor(end_y[b] / res))
         along[b[own], k[own]] = False
         self._add(px[along], py[along], cfg.miss_log_odds)
         if stats.hits:
-            self._add(sx + np.cos(angles[hit]) * ranges[hit], sy + np.sin(angles[hit]) * ranges[hit],
-                      cfg.hit_log_odds)  # applied after the misses, so a return wins
+            self._add(end_x[hit], end_y[hit], cfg.hit_log_odds)  # applied after the misses, so a return wins
         np.clip(self.log_odds, cfg.min_log_odds, cfg.max_log_odds, out=self.log_odds)
         self._cached = None
         return stats

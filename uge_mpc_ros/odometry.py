@@ -187,7 +187,8 @@ class OdometryTracker:
         if not len(self.history):
             return self._start(stamp_ns, [(stamp_ns, pose)], None if self.track == 0 else "odom track restarted")
         last_ns, last = self.history.newest()
-        if stamp_ns < max(last_ns, self._pending[-1][0] if self._pending else last_ns):  # a jump's too
+        newest_ns = self._pending[-1][0] if self._pending else last_ns  # a pending jump's newest counts too
+        if stamp_ns < newest_ns:
             return Verdict(refused="odom refused: stamp older than the previous odometry (out of order)")
         gap = (stamp_ns - last_ns) / _NS
         if gap > self.config.gap_s:

@@ -265,9 +265,7 @@ def summarise(config: TuneConfig, method: str, study, test_best: list[dict], tes
     best = best_trial(study, config.trials)
     done = completed(study)[: config.trials]
     default = next(t for t in done if t.user_attrs.get("default"))
-    key = lambda r: (r["world"], r["seed"])  # noqa: E731
-    only_best, only_default, shared = paired_counts({key(r): r["success"] for r in test_best},
-                                                    {key(r): r["success"] for r in test_default})
+    only_best, only_default, shared = paired_counts(_by_run(test_best), _by_run(test_default))
     return {
         "trials": len(done),
         "space": [k.__dict__ for k in tune_space.space(method, config.budget)],
@@ -284,21 +282,24 @@ def summarise(config: TuneConfig, method: str, study, test_best: list[dict], tes
     }
 
 
+def _by_run(records: Sequence[dict]) -> dict:
+    """Success per (world, seed): what two sets of test runs are paired on."""
+    return {(r["world"], r["seed"]): r["success"] for r in records}
+
+
 def between_methods(tests: dict[str, dict[str, list[dict]]], reference: str = "uge") -> dict:
     """Each method against ``reference`` on the test set, paired on (world, seed): tuned against
     tuned (``best``) and default against default, as discordant counts and the exact McNemar p.
     Empty when ``reference`` was not tuned."""
     if reference not in tests:
         return {}
-    key = lambda r: (r["world"], r["seed"])  # noqa: E731
     out: dict = {}
     for other, runs in tests.items():
         if other == reference:
             continue
         out[other] = {}
         for which in ("best", "default"):
-            only_ref, only_other, shared = paired_counts({key(r): r["success"] for r in tests[reference][which]},
-                                                         {key(r): r["success"] for r in runs[which]})
+            only_ref, only_other, shared = paired_counts(_by_run(tests[reference][which]), _by_run(runs[which]))
             out[other][which] = {"shared": shared, "only_reference": only_ref, "only_other": only_other,
                                  "mcnemar_p": mcnemar(only_ref, only_other)}
     return out
