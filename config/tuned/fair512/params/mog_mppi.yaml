@@ -1,5 +1,5 @@
 # Best setting of mog_mppi from `uge-mpc tune` (study 'fair512', trial 4; 8 trials, budget 512).
-# Test: 0.95 [0.76, 0.99] (19/20); default 0.95 [0.76, 0.99] (19/20) (docs/tuning.md).
+# Test: 0.90 [0.70, 0.97] (18/20); default 0.90 [0.70, 0.97] (18/20) (docs/tuning.md).
 # Load with --params-file after config/uge_mpc.yaml (later files override).
 /**:
   ros__parameters:
