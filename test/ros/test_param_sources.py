@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from uge_mpc_ros.ros.runtime import StartupError, _matches, node_fqn, params_files, refuse_foreign_params_files
+from uge_mpc_ros.params_file import matches
+from uge_mpc_ros.ros.runtime import StartupError, node_fqn, params_files, refuse_foreign_params_files
 
 
 @pytest.mark.parametrize("pattern, fqn, ok", [
@@ -23,7 +24,7 @@ from uge_mpc_ros.ros.runtime import StartupError, _matches, node_fqn, params_fil
     ("fake_lidar_node", "/uge_mpc_node", False),
 ])
 def test_node_name_keys_match_as_rcl_matches_them(pattern, fqn, ok):
-    assert _matches(pattern, fqn) is ok
+    assert matches(pattern, fqn) is ok
 
 
 def test_the_name_and_files_come_from_the_ros_arguments():

@@ -7,6 +7,11 @@ Run k uses seed ``seed + k`` for the controller and the LiDAR, whatever the meth
 ``--set progress.<field>=V`` sets the navigator's progress checker (progress.py) instead of a
 controller setting. Each trial records SPL against the feasibility search's shortest path and
 the loop count (path_metrics.py).
+``--params FILE`` (the node's params file, e.g. config/uge_mpc.yaml): every trial runs the
+navigator the controller node builds from FILE (its own loader, ``settings_from_values``) with the
+trial's method and seed, ``--set`` on top; the simulator keeps its model step, control rate and
+LiDAR mount (a file that plans at another step or rate is refused), and the node-only parameters
+(threads, diagnostics, watchdog, visualisation) play no part.
 """
 
 from __future__ import annotations
@@ -95,10 +100,28 @@ class MpcBenchConfig:
     actuator: str = "truck"
     goal_distance: str = "euclidean"  # CostConfig.goal_distance of every method (the paper's: euclidean)
     lambda_u: float = 0.0  # CostConfig.lambda_u of every method: the action regulariser (the paper's: 0)
+    # --params FILE: the node's parameter values from FILE (params_file.load_node_params); every
+    # trial then runs what the node builds from them (--set on top), and budget, goal_distance and
+    # lambda_u must be the file's (from_params_file makes them so).
+    params: dict | None = None
+    params_file: str | None = None
 
     def __post_init__(self) -> None:
         if self.runs < 1:
             raise ValueError(f"runs ({self.runs}) must be >= 1")
+        if self.params is not None:
+            SimConfig(time_limit=self.time_limit)
+            for m in self.methods:  # the node's loader: names, types, ranges, budget arithmetic
+                nav = params_settings(self.params, self.overrides, m, 0, SimConfig())
+            if (self.budget, self.goal_distance, self.lambda_u) != (
+                    nav.controller.sample_budget, nav.cost.goal_distance, nav.cost.lambda_u):
+                raise ValueError(f"budget {self.budget}, goal_distance {self.goal_distance!r}, lambda_u "
+                                 f"{self.lambda_u:g} differ from the params file's (sample_budget "
+                                 f"{nav.controller.sample_budget}, cost.goal_distance {nav.cost.goal_distance!r}, "
+                                 f"cost.lambda_u {nav.cost.lambda_u:g}): set them in the file or with --set")
+            if self.actuator not in ACTUATORS:
+                raise ValueError(f"actuator={self.actuator!r}: choose one of {', '.join(ACTUATORS)}")
+            return
         actuator_setup(self.actuator, self.overrides)  # validates the vehicle.* settings
         CostConfig(goal_distance=self.goal_distance, lambda_u=self.lambda_u)  # validates them
         SimConfig(time_limit=self.time_limit)  # validates the time limit
@@ -108,6 +131,8 @@ class MpcBenchConfig:
 
     def meta(self) -> dict:
         sim = SimConfig(time_limit=self.time_limit)
+        if self.params is not None:
+            return self._params_meta(sim)
         return {
             "benchmark": "mpc", "budget": self.budget, "time_limit": self.time_limit, "runs": self.runs,
             "seed": self.seed, "lambda_obs": CostConfig().lambda_obs,
@@ -124,19 +149,92 @@ class MpcBenchConfig:
             "progress": split_overrides(self.overrides)[1].__dict__,
         }
 
+    def _params_meta(self, sim: SimConfig) -> dict:
+        """What the trials ran with, from the params file: per method every config field."""
+        from dataclasses import asdict
+
+        built = {m: params_settings(self.params, self.overrides, m, 0, sim) for m in self.methods}
+        first = built[self.methods[0]]
+        plain = lambda v: list(v) if isinstance(v, tuple) else v  # noqa: E731 (JSON has no tuples)
+        methods = {}
+        for m, nav in built.items():
+            used, arithmetic = nav.controller.rollouts_per_step()
+            methods[m] = {"config": {k: plain(v) for k, v in asdict(nav.controller).items() if k != "seed"},
+                          "rollouts_per_step": used, "arithmetic": arithmetic}
+        return {
+            "benchmark": "mpc", "budget": self.budget, "time_limit": self.time_limit, "runs": self.runs,
+            "seed": self.seed, "params_file": self.params_file, "params": self.params,
+            "control_period": sim.control_period, "model_dt": sim.model_dt, "lidar": sim.lidar.__dict__,
+            "actuator": self.actuator, "goal_distance": self.goal_distance, "lambda_u": self.lambda_u,
+            "navigator": asdict(first.navigator), "cost": asdict(first.cost), "local_map": asdict(first.local_map),
+            "vehicle": asdict(first.vehicle), "plant": _plant(self.actuator).__dict__,
+            "overrides": self.overrides, "methods": methods,
+        }
+
+
+def _plant(actuator: str) -> PlantConfig:
+    return actuator_setup(actuator)[1]
+
+
+# Navigator fields the simulator owns under --params: its LiDAR is mounted where SimConfig says,
+# whatever the truck's file gives as the no-TF fallback mount.
+def _sim_mount(sim: SimConfig) -> dict:
+    return {"lidar_offset": sim.lidar.mount_x, "lidar_y": sim.lidar.mount_y, "lidar_yaw": sim.lidar.mount_yaw,
+            "lidar_upside_down": False}
+
+
+def params_settings(params: dict, overrides: dict | None, method: str, seed: int, sim: SimConfig) -> NavigatorSettings:
+    """The navigator settings the node builds from ``params`` (a params file's values) with the
+    ``--set`` ``overrides`` on top (the node's parameter names), running ``method`` with the
+    controller seed ``seed``, in the simulator ``sim``; ValueError with the node's reason for a
+    value it refuses, or for a model step or control rate that is not the simulator's."""
+    from ..ros.params import settings_from_values
+
+    values = {**params, **(overrides or {}), "method": method}
+    try:
+        nav = settings_from_values(values)
+    except ValueError as exc:
+        raise ValueError(f"--params: {exc}") from None
+    if abs(nav.controller.dt - sim.model_dt) > 1e-12:
+        raise ValueError(f"--params: model_dt={nav.controller.dt:g} s, but the simulator steps {sim.model_dt:g} s")
+    if abs(nav.navigator.period - sim.control_period) > 1e-9:
+        raise ValueError(f"--params: control_rate={nav.navigator.control_rate:g} Hz, but the simulator runs the "
+                         f"controller every {sim.control_period:g} s ({1.0 / sim.control_period:g} Hz)")
+    return replace(nav, controller=replace(nav.controller, seed=int(seed)),
+                   navigator=replace(nav.navigator, **_sim_mount(sim)))
+
+
+def from_params_file(path: str, **kwargs) -> MpcBenchConfig:
+    """MpcBenchConfig of ``bench mpc --params FILE``: budget and cost from the file (with the
+    ``overrides`` in ``kwargs`` on top)."""
+    from ..params_file import load_node_params
+
+    params = load_node_params(path)
+    method = kwargs.get("methods", METHODS)[0]
+    nav = params_settings(params, kwargs.get("overrides"), method, 0, SimConfig())
+    return MpcBenchConfig(**kwargs, params=params, params_file=str(path), budget=nav.controller.sample_budget,
+                          goal_distance=nav.cost.goal_distance, lambda_u=nav.cost.lambda_u)
+
+
+def bench_vehicle(config: MpcBenchConfig) -> VehicleConfig:
+    """The truck of every trial (plant geometry, SPL reference): the params file's, else the actuator's."""
+    if config.params is not None:
+        return params_settings(config.params, config.overrides, config.methods[0], 0, SimConfig()).vehicle
+    return actuator_setup(config.actuator, config.overrides)[0]
+
 
 def specs(config: MpcBenchConfig) -> list[dict]:
     """Ordered run-major, so an interrupted run leaves a balanced sample of every world and method."""
     from .runner import world_entries
 
     worlds = []
-    vehicle = actuator_setup(config.actuator, config.overrides)[0]
+    vehicle = bench_vehicle(config)
     for path, world_set in world_entries(config.worlds, vehicle):  # files, names or folders of world files
         worlds.append((World.load(path).name, str(path.resolve()), {"world_set": world_set} if world_set else {}))
     return [{"method": method, "world": name, "world_file": file, "run": run, "seed": config.seed + run,
              "budget": config.budget, "time_limit": config.time_limit, "overrides": config.overrides,
              "actuator": config.actuator, "goal_distance": config.goal_distance, "lambda_u": config.lambda_u,
-             **world_set}
+             **({"params": config.params} if config.params is not None else {}), **world_set}
             for run in range(config.runs) for name, file, world_set in worlds for method in config.methods]
 
 
@@ -153,6 +251,10 @@ def _reference(world_file: str, goal: int = 0, vehicle: VehicleConfig = VehicleC
 
 def trial_setup(spec: dict) -> tuple[Navigator, VehicleConfig, SimConfig]:
     """The navigator, plant geometry and simulator settings of one trial."""
+    if spec.get("params") is not None:
+        sim = SimConfig(time_limit=spec["time_limit"], plant=_plant(spec.get("actuator", "truck")))
+        nav = params_settings(spec["params"], spec.get("overrides"), spec["method"], spec["seed"], sim)
+        return Navigator(nav), nav.vehicle, sim
     vehicle, plant = actuator_setup(spec.get("actuator", "truck"), spec.get("overrides"))
     controller, progress = split_overrides(spec.get("overrides"))
     settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"], overrides=controller)
@@ -259,7 +361,7 @@ def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fa
 
     meta = {**config.meta(), **(run_meta or {})}
     todo = specs(config)
-    vehicle = actuator_setup(config.actuator, config.overrides)[0]
+    vehicle = bench_vehicle(config)
     for name, file in sorted({(s["world"], s["world_file"]) for s in todo}):
         if _reference(file, 0, vehicle) is None:  # a lab's own world: say so before its runs are scored as failures
             print(f"bench mpc: warning: {name} ({file}): the feasibility search (world_check.py) finds no forward "
@@ -267,7 +369,8 @@ def main(config: MpcBenchConfig, out_dir: Path, jobs: int = 1, resume: bool = Fa
                   f"SPL is undefined", file=sys.stderr)
     data = run_and_report(todo, run_trial, out_dir, KEY_FIELDS, meta, report, config.methods, jobs, resume,
                           figures, desc="bench mpc",
-                          compare_meta=("budget", "time_limit", "overrides", "actuator", "goal_distance", "lambda_u"))
+                          compare_meta=("budget", "time_limit", "overrides", "actuator", "goal_distance", "lambda_u",
+                                        "params"))
     data["summary"] = summary_json(mpc_summary(data["trials"]))  # the table's figures, beside the trials
     save_results(Path(out_dir) / RESULTS_FILE, data)
     return data

@@ -30,7 +30,8 @@ def _common(p: argparse.ArgumentParser, worlds: str) -> None:
                    help=f"world files, shipped world names or folders of world files (default: {worlds})")
     p.add_argument("--methods", type=_methods, default=METHODS,
                    help=f"comma-separated subset of {','.join(METHODS)} (default all)")
-    p.add_argument("--budget", type=int, default=2048, help="rollouts per iteration, every method (default 2048)")
+    p.add_argument("--budget", type=int, default=None,
+                   help="rollouts per iteration, every method (default 2048; bench mpc --params: the file's)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: cores)")
     p.add_argument("--seed", type=int, default=0, help="trial k uses seed + k, for every method (default 0)")
     p.add_argument("--resume", action="store_true", help="skip trials already in OUT/results.json")
@@ -59,11 +60,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     mpc.add_argument("--actuator", choices=("truck", "ideal"), default="truck",
                      help="truck: actuator limits in the controllers and a lagged, rate-limited plant "
                           "(default); ideal: the paper's instant actuator")
-    mpc.add_argument("--lambda-u", type=float, default=0.0,
+    mpc.add_argument("--lambda-u", type=float, default=None,
                      help="weight of the paper's action regulariser lambda_u C_u (default 0, the paper's tables)")
-    mpc.add_argument("--goal-distance", choices=("euclidean", "geodesic"), default="euclidean",
+    mpc.add_argument("--goal-distance", choices=("euclidean", "geodesic"), default=None,
                      help="distance to the goal in every method's cost: euclidean (the paper's, default) "
                           "or geodesic (cost-to-go through the local costmap)")
+    mpc.add_argument("--params", metavar="FILE", default=None,
+                     help="the node's params file (e.g. config/uge_mpc.yaml): every trial runs the navigator the "
+                          "node builds from it (navigator, vehicle, cost, map and method settings; --set NAME=VALUE "
+                          "with the node's parameter names on top), budget and cost included; --actuator picks "
+                          "the simulated plant")
 
 
 def machine() -> dict:
@@ -110,8 +116,23 @@ def run(args: argparse.Namespace) -> int:
         return _run(args)
 
 
+# bench mpc --params: these come from the file (or --set NAME=VALUE), not from their flags.
+_FROM_PARAMS = {"budget": "sample_budget", "goal_distance": "cost.goal_distance", "lambda_u": "cost.lambda_u"}
+
+
 def _run(args: argparse.Namespace) -> int:
-    if args.budget < 1 or args.jobs < 1:
+    if getattr(args, "params", None) is not None:
+        given = [(f"--{flag.replace('_', '-')}", name) for flag, name in _FROM_PARAMS.items()
+                 if getattr(args, flag) is not None]
+        if given:
+            raise ValueError(f"{', '.join(f for f, _ in given)} with --params: the params file sets it (or "
+                             f"{', '.join(f'--set {n}=V' for _, n in given)})")
+    else:
+        args.budget = 2048 if args.budget is None else args.budget
+        if args.bench == "mpc":
+            args.goal_distance = args.goal_distance or "euclidean"
+            args.lambda_u = 0.0 if args.lambda_u is None else args.lambda_u
+    if (args.budget is not None and args.budget < 1) or args.jobs < 1:
         raise ValueError(f"--budget ({args.budget}) and --jobs ({args.jobs}) must be >= 1")
     run_meta = _run_meta(args)
     from ..bench.settings import parse_overrides
@@ -128,10 +149,13 @@ def _run(args: argparse.Namespace) -> int:
     else:
         from ..bench import mpc
 
-        config = mpc.MpcBenchConfig(worlds=tuple(args.worlds or mpc.DEFAULT_WORLDS), methods=args.methods,
-                                    runs=args.runs, budget=args.budget, time_limit=args.time_limit,
-                                    seed=args.seed, overrides=overrides, actuator=args.actuator,
-                                    goal_distance=args.goal_distance, lambda_u=args.lambda_u)
+        common = dict(worlds=tuple(args.worlds or mpc.DEFAULT_WORLDS), methods=args.methods, runs=args.runs,
+                      time_limit=args.time_limit, seed=args.seed, overrides=overrides, actuator=args.actuator)
+        if args.params is not None:
+            config = mpc.from_params_file(args.params, **common)
+        else:
+            config = mpc.MpcBenchConfig(**common, budget=args.budget, goal_distance=args.goal_distance,
+                                        lambda_u=args.lambda_u)
         mpc.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
                  run_meta=run_meta)
     return 0

@@ -7,6 +7,7 @@ import os
 from pathlib import Path
 
 from ..bench import backends
+from ..params_file import flatten
 
 HELP = "equal-budget tuning with Optuna: the same trials per method, best settings tested on other worlds"
 
@@ -50,16 +51,6 @@ def validate_params(tree: dict) -> None:
             raise ValueError(f"tuned parameter {name!r} is not a node parameter")
         check_value(SPEC_BY_NAME[name], value)
     settings_from_values(values)
-
-
-def flatten(tree: dict, prefix: str = "") -> dict:
-    out: dict = {}
-    for key, value in tree.items():
-        if isinstance(value, dict):
-            out.update(flatten(value, f"{prefix}{key}."))
-        else:
-            out[prefix + key] = value
-    return out
 
 
 def run(args: argparse.Namespace) -> int:

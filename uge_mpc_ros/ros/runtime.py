@@ -12,18 +12,19 @@ the context is still valid, and the process exits 0. A managed node that went th
 from __future__ import annotations
 
 import difflib
-import re
 import signal
 import sys
 import threading
 from pathlib import Path
-from typing import Any, Callable, Iterable
+from typing import Callable
 
 import rclpy
 from rclpy.exceptions import ParameterException
 from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+
+from ..params_file import matches, sections
 
 SPIN_TIMEOUT = 0.1  # s; the wait returns at least this often so a signal is handled promptly
 
@@ -102,26 +103,6 @@ def params_files(args: list[str]) -> list[str]:
     return [v for flag, v in zip(ros, ros[1:]) if flag == "--params-file"]
 
 
-def _sections(tree: Any, prefix: str = "") -> Iterable[str]:
-    """The node-name keys of a params file (nested namespaces joined by '/')."""
-    if not isinstance(tree, dict):
-        return
-    for key, value in tree.items():
-        if key == "ros__parameters":
-            yield prefix or "/"
-        elif isinstance(value, dict):
-            yield from _sections(value, f"{prefix}/{str(key).strip('/')}")
-
-
-def _matches(pattern: str, fqn: str) -> bool:
-    """rcl's node-name matching: ``*`` one token, ``**`` any number of tokens."""
-    parts = [p for p in pattern.strip("/").split("/") if p]
-    regex = ""
-    for p in parts:
-        regex += "(/[^/]+)*" if p == "**" else "/" + re.escape(p).replace(r"\*", "[^/]+")
-    return re.fullmatch(regex or "/", fqn) is not None
-
-
 def refuse_foreign_params_files(name: str, args: list[str]) -> None:
     """StartupError for a params file with no section for this node (keyed by a misspelt or an
     old node name): rcl would ignore the whole file, and the node run on its defaults."""
@@ -133,8 +114,8 @@ def refuse_foreign_params_files(name: str, args: list[str]) -> None:
             tree = yaml.safe_load(Path(path).read_text())
         except (OSError, yaml.YAMLError):
             continue  # rcl reports those itself
-        keys = list(_sections(tree))
-        if keys and not any(_matches(k, fqn) for k in keys):
+        keys = [key for key, _ in sections(tree)]
+        if keys and not any(matches(k, fqn) for k in keys):
             raise StartupError(f"params file {path}: no section applies to {fqn} (sections: {', '.join(keys)}); "
                                f"key it '/**:' or by this node's name")
 
