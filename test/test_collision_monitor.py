@@ -179,3 +179,66 @@ def test_the_arm_tip_is_in_the_local_map_from_the_first_scan_and_stays_there(hea
         local.update(pose, simulate_scan(world, pose, lidar, rng), lidar.angle_min, lidar.angle_increment,
                      lidar.range_min, lidar.range_max, lidar.mount)
         assert local.costmap().collides(contact), (k, pose)
+
+
+# -- the speed the truck may still have (session 11) ---------------------------------------------
+def emergency_run(stage: CommandStage, wall: Costmap, cycles: int) -> list:
+    """A truck cruising at 3.9 m/s toward ``wall``; its planner keeps asking for 4 m/s."""
+    stage.reset(np.array([3.9, 0.0]))
+    return [stage.shape(np.array([4.0, 0.0]), np.zeros(3), wall) for _ in range(cycles)]
+
+
+def test_the_monitor_keeps_braking_while_the_truck_may_still_roll_faster_than_commanded():
+    """Emergency braking commands the speed down at emergency_decel (0.8 m/s a cycle) while the
+    truck is only known to slow at max_decel (0.4 m/s a cycle). After three such cycles the command
+    is 1.5 m/s but the truck may still be at 2.7 m/s: a slower request (1.1 m/s) whose stopping
+    path from 1.1 m/s clears the wall, but from the 2.3 m/s the truck may then have does not, must
+    still be braked. Before the fix the monitor checked the commanded 1.1 m/s, released its brake,
+    and published it (MPPI hit a wall of mpc_5 so, the planner steering back toward it)."""
+    wall = wall_ahead(1.5)  # 1.1 m/s: the stop ends ~1.13 m ahead (front); 2.3 m/s: ~2.0 m
+    stage = CommandStage(VEHICLE, PERIOD, DT, SAFETY)
+    free = stage.stopping_path(np.zeros(3), np.array([1.1, 0.0]))
+    assert not wall.collides(free).any()  # the commanded speed alone would pass
+    shaped = emergency_run(stage, wall, 3)
+    assert all(s.emergency for s in shaped)
+    assert np.allclose([s.command[0] for s in shaped], [3.1, 2.3, 1.5])
+    assert stage.rolling == pytest.approx(3.9 - 3 * VEHICLE.max_decel * PERIOD)  # 2.7: slowed at max_decel only
+    braked = stage.shape(np.array([1.1, 0.0]), np.zeros(3), wall)
+    assert braked.emergency and braked.command[0] == pytest.approx(0.7)
+
+
+def test_ordinary_driving_checks_the_commanded_speed():
+    """Commands that change within max_decel (every plan, every ordinary stop) are the truck's
+    speed: the monitor then checks exactly what is commanded, as before."""
+    stage = CommandStage(VEHICLE, PERIOD, DT, SAFETY)
+    stage.reset(np.array([3.9, 0.0]))
+    far = wall_ahead(50.0)
+    for requested in (3.5, 3.1, 2.7, 3.0):
+        shaped = stage.shape(np.array([requested, 0.0]), np.zeros(3), far)
+        assert not shaped.emergency
+        assert stage.rolling == shaped.command[0] == pytest.approx(requested)
+    for expected in (2.6, 2.2, 1.8):  # an ordinary stop ramps at max_decel: the truck keeps up
+        shaped = stage.shape(np.zeros(2), np.zeros(3), far, stop=True)
+        assert stage.rolling == shaped.command[0] == pytest.approx(expected)
+    # the ideal actuator (the paper's tables): the command is the speed, whatever it did before
+    ideal = CommandStage(VehicleConfig(actuator_limits=False), PERIOD, DT, SAFETY)
+    ideal.reset(np.array([4.0, 0.0]))
+    assert ideal.rolling_speed(0.0) == 0.0
+
+
+def test_a_command_published_outside_the_cycle_counts_as_published():
+    """The node's watchdog zero (reset) leaves a truck that was at 3.9 m/s rolling at 3.5 m/s at
+    least; the same command again (replay re-sets what it already has) changes nothing; a retune's
+    new stage takes the old one's rolling speed."""
+    stage = CommandStage(VEHICLE, PERIOD, DT, SAFETY)
+    stage.reset(np.array([3.9, 0.1]))
+    stage.reset(np.zeros(2))
+    assert stage.rolling == pytest.approx(3.5)
+    stage.reset(np.zeros(2))
+    assert stage.rolling == pytest.approx(3.5)
+    fresh = CommandStage(VEHICLE, PERIOD, DT, SAFETY)
+    fresh.reset(stage.previous, stage.rolling)
+    assert fresh.rolling == pytest.approx(3.5) and np.array_equal(fresh.previous, np.zeros(2))
+    # reversing (a recovery): the same bound in the other direction
+    stage.reset(np.array([-0.5, 0.0]), -0.5)
+    assert stage.rolling_speed(0.0) == pytest.approx(-0.1)

@@ -22,6 +22,13 @@ and lags 0.2 s besides). Predicting the stop at ``emergency_decel`` let a 4 m/s 
 past the stop it had checked; a truck driven at the cup's arm tip of mpc_1 with the demo's
 timing hit it after the monitor fired 6-10 times, as the demo's seed 0 did (issue 11;
 ``test_collision_monitor.py``). ``emergency_decel`` is used by the monitor and the e-stop only.
+
+For the same reason the monitor checks the speed the truck may still have, not the one commanded:
+after commands that fell faster than ``max_decel`` (emergency braking), the truck is only known to
+have slowed at ``max_decel``. Checking the commanded speed instead let the monitor release its
+brake after three emergency cycles (commanded 1.1 m/s, the truck still at 2.7 m/s) and pass a
+command that steered back toward the obstacle: MPPI with the vehicle params file hit a wall of
+mpc_5 that way (``bench mpc --params``, run 8; session 11).
 Every command out of :meth:`CommandStage.shape` is finite and within the range limits.
 """
 
@@ -60,11 +67,35 @@ class CommandStage:
         self.motion_vehicle = reversing_vehicle(vehicle, reverse_speed)
         self.reverse_actuator = ActuatorModel(self.motion_vehicle, model_dt)
         self.previous = np.zeros(2)  # the command published last
+        # The speed the truck may still have (signed): the published speed, or, where that fell
+        # faster than max_decel (emergency braking), the speed slowed at max_decel only.
+        self.rolling = 0.0
         self.emergency_stops = 0
 
-    def reset(self, command: np.ndarray | None = None) -> None:
-        """Forget the previous command (a new stage, e.g. the node was re-activated)."""
-        self.previous = np.zeros(2) if command is None else np.asarray(command, float).copy()
+    def reset(self, command: np.ndarray | None = None, rolling: float | None = None) -> None:
+        """``command`` was published last, outside this stage (the node's watchdog zeros, an
+        e-stop, a retune's new stage); None: at rest. The truck may still roll as after any
+        publication (``rolling_speed``), or at ``rolling`` when that is known (a retune)."""
+        if command is None:
+            self.previous, self.rolling = np.zeros(2), 0.0
+            return
+        command = np.asarray(command, float).copy()
+        if rolling is not None:
+            self.rolling = float(rolling)
+        elif not np.array_equal(command, self.previous):  # the same command again publishes nothing new
+            self.rolling = self.rolling_speed(command[0])
+        self.previous = command
+
+    def rolling_speed(self, speed: float) -> float:
+        """The speed the truck may have once ``speed`` is published after the previous command:
+        ``speed``, unless the truck cannot be counted on to have slowed that much (it brakes at
+        ``max_decel``, whatever was commanded); then the slowest it may be, in its direction."""
+        if not self.vehicle.actuator_limits:
+            return float(speed)  # the ideal actuator: the command is the speed
+        slowest = max(abs(self.rolling) - self.vehicle.max_decel * self.period, 0.0)
+        if slowest == 0.0 or (abs(speed) >= slowest and speed * self.rolling >= 0.0):
+            return float(speed)
+        return math.copysign(slowest, self.rolling)
 
     def shape(self, requested: np.ndarray, pose: np.ndarray | None = None, costmap: Costmap | None = None,
               e_stop: bool = False, stop: bool = False, recovering: bool = False) -> ShapedCommand:
@@ -84,14 +115,16 @@ class CommandStage:
         if not recovering and self.previous[0] < 0.0 and self.vehicle.speed_low >= 0.0:
             requested = np.array([max(requested[0], 0.0), requested[1]])  # only a recovery reverses
         command = actuator.feasible_step(self.previous, requested, self.period)
-        if (not emergency and self.safety_time > 0 and pose is not None and costmap is not None
-                and command[0] != 0.0 and self.stopping_path_collides(pose, command, costmap, recovering)):
-            emergency, reason = True, f"collision monitor: braking at {self.vehicle.emergency_decel:g} m/s^2"
+        if not emergency and self.safety_time > 0 and pose is not None and costmap is not None:
+            moving = np.array([self.rolling_speed(command[0]), command[1]])
+            if moving[0] != 0.0 and self.stopping_path_collides(pose, moving, costmap, recovering):
+                emergency, reason = True, f"collision monitor: braking at {self.vehicle.emergency_decel:g} m/s^2"
         if emergency:
             self.emergency_stops += 1
             stop = np.array([0.0, self.previous[1]])  # brake with the steering held
             command = actuator.feasible_step(self.previous, stop, self.period, decel=self.vehicle.emergency_decel)
         accel = self._acceleration_limit(command, emergency)
+        self.rolling = self.rolling_speed(command[0])
         self.previous = command
         return ShapedCommand(command, accel, self.vehicle.max_steer_rate, emergency, reason)
 
@@ -100,7 +133,8 @@ class CommandStage:
         if self.safety_time <= 0:
             return False
         command = self.actuator.feasible_step(self.previous, np.asarray(requested, float), self.period)
-        return bool(command[0] != 0.0 and self.stopping_path_collides(pose, command, costmap))
+        moving = np.array([self.rolling_speed(command[0]), command[1]])
+        return bool(moving[0] != 0.0 and self.stopping_path_collides(pose, moving, costmap))
 
     def stopping_path_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap,
                                recovering: bool = False) -> bool:

@@ -559,9 +559,9 @@ class Navigator:
             if nominal.shape == self.controller.nominal.shape and new.controller.dt == old.controller.dt:
                 self.controller.reset(nominal=nominal)  # warm start across a retune (clipped to new limits)
         if (new.vehicle, new.navigator) != (old.vehicle, old.navigator):
-            previous = self.stage.previous  # limits change; the command executing does not
+            previous, rolling = self.stage.previous, self.stage.rolling  # limits change; the truck's motion does not
             self.stage = self._make_stage(new)
-            self.stage.reset(previous)
+            self.stage.reset(previous, rolling)
         if (new.local_map, new.vehicle) != (old.local_map, old.vehicle):
             fresh = RollingCostmap(new.local_map, new.vehicle)
             if new.local_map == old.local_map:  # same grid: keep the evidence, new footprint
