@@ -26,6 +26,13 @@ def test_bags_are_shipped_and_small():
     assert total < 5e6
 
 
+# The shipped bags were recorded on another CPU: numba compiles the kernels for the host (FMA
+# contraction, vector width), so the last bits of a plan may differ from the recording (1 ulp of a
+# steering angle in one cycle of mpc_3_uge_noisy on an AMD EPYC, recorded on an Intel Xeon).
+# Bags recorded and replayed on one machine (test_ros_closed_loop.py) compare bit for bit.
+COMMAND_ATOL = 1e-9  # m/s, rad: far below any change of behaviour, far above a rounding difference
+
+
 @pytest.mark.parametrize("bag", SHIPPED, ids=lambda p: p.name)
 def test_replay_reproduces_the_recorded_commands(bag):
     result = replay_bag(bag, max_cycles=120)
@@ -35,7 +42,7 @@ def test_replay_reproduces_the_recorded_commands(bag):
     for c in result.cycles:
         # (before the goal, "waiting" and "no_goal" may differ: the bag can start a scan later)
         assert (c.status == "driving") == (c.recorded_status == "driving")
-        assert np.array_equal(c.command, c.recorded), (c.stamp_ns, c.command, c.recorded)
+        assert np.allclose(c.command, c.recorded, rtol=0.0, atol=COMMAND_ATOL), (c.stamp_ns, c.command, c.recorded)
     assert any(c.status == "driving" and c.command[0] > 0 for c in result.cycles)
 
 
