@@ -26,6 +26,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind4b ...  # the fourth round: navigator path
     .venv/bin/python tools/mutation_blind.py --list blind5a|blind5b ...  # the fifth round (session 9)
     .venv/bin/python tools/mutation_blind.py --list blind6 ...   # the sixth round (session 10)
+    .venv/bin/python tools/mutation_blind.py --list blind7 ...   # the seventh round (session 11)
 """
 
 from __future__ import annotations
@@ -60,7 +61,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          "blind5a": ("mutants_blind5a", "mutation_blind5a.json"),
          "blind5b": ("mutants_blind5b", "mutation_blind5b.json"),
          # the sixth round (session 10): core and navigator path, the scope of issue 15's "done when"
-         "blind6": ("mutants_blind6", "mutation_blind6.json")}
+         "blind6": ("mutants_blind6", "mutation_blind6.json"),
+         # the seventh round (session 11): core and navigator path, written blind by a helper
+         "blind7": ("mutants_blind7", "mutation_blind7.json")}
 LIST_NAME = "blind"
 
 
