@@ -115,10 +115,9 @@ class CommandStage:
         if not recovering and self.previous[0] < 0.0 and self.vehicle.speed_low >= 0.0:
             requested = np.array([max(requested[0], 0.0), requested[1]])  # only a recovery reverses
         command = actuator.feasible_step(self.previous, requested, self.period)
-        if not emergency and self.safety_time > 0 and pose is not None and costmap is not None:
-            moving = np.array([self.rolling_speed(command[0]), command[1]])
-            if moving[0] != 0.0 and self.stopping_path_collides(pose, moving, costmap, recovering):
-                emergency, reason = True, f"collision monitor: braking at {self.vehicle.emergency_decel:g} m/s^2"
+        if (not emergency and self.safety_time > 0 and pose is not None and costmap is not None
+                and self._monitor_brakes(pose, command, costmap, recovering)):
+            emergency, reason = True, f"collision monitor: braking at {self.vehicle.emergency_decel:g} m/s^2"
         if emergency:
             self.emergency_stops += 1
             stop = np.array([0.0, self.previous[1]])  # brake with the steering held
@@ -133,8 +132,14 @@ class CommandStage:
         if self.safety_time <= 0:
             return False
         command = self.actuator.feasible_step(self.previous, np.asarray(requested, float), self.period)
+        return self._monitor_brakes(pose, command, costmap)
+
+    def _monitor_brakes(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap,
+                        recovering: bool = False) -> bool:
+        """The monitor's test of ``command``: the stopping path from the speed the truck may have
+        once it is published (``rolling_speed``), with its steering, meets a mapped obstacle."""
         moving = np.array([self.rolling_speed(command[0]), command[1]])
-        return bool(moving[0] != 0.0 and self.stopping_path_collides(pose, moving, costmap))
+        return bool(moving[0] != 0.0 and self.stopping_path_collides(pose, moving, costmap, recovering))
 
     def stopping_path_collides(self, pose: np.ndarray, command: np.ndarray, costmap: Costmap,
                                recovering: bool = False) -> bool:

@@ -119,8 +119,7 @@ class MpcBenchConfig:
                                  f"{self.lambda_u:g} differ from the params file's (sample_budget "
                                  f"{nav.controller.sample_budget}, cost.goal_distance {nav.cost.goal_distance!r}, "
                                  f"cost.lambda_u {nav.cost.lambda_u:g}): set them in the file or with --set")
-            if self.actuator not in ACTUATORS:
-                raise ValueError(f"actuator={self.actuator!r}: choose one of {', '.join(ACTUATORS)}")
+            _plant(self.actuator)  # validates the actuator
             return
         actuator_setup(self.actuator, self.overrides)  # validates the vehicle.* settings
         CostConfig(goal_distance=self.goal_distance, lambda_u=self.lambda_u)  # validates them

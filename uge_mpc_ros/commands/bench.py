@@ -121,18 +121,13 @@ _FROM_PARAMS = {"budget": "sample_budget", "goal_distance": "cost.goal_distance"
 
 
 def _run(args: argparse.Namespace) -> int:
-    if getattr(args, "params", None) is not None:
-        given = [(f"--{flag.replace('_', '-')}", name) for flag, name in _FROM_PARAMS.items()
-                 if getattr(args, flag) is not None]
-        if given:
-            raise ValueError(f"{', '.join(f for f, _ in given)} with --params: the params file sets it (or "
-                             f"{', '.join(f'--set {n}=V' for _, n in given)})")
-    else:
-        args.budget = 2048 if args.budget is None else args.budget
-        if args.bench == "mpc":
-            args.goal_distance = args.goal_distance or "euclidean"
-            args.lambda_u = 0.0 if args.lambda_u is None else args.lambda_u
-    if (args.budget is not None and args.budget < 1) or args.jobs < 1:
+    # The flags given (None: not given; the configs' own defaults apply).
+    given = {flag: getattr(args, flag) for flag in _FROM_PARAMS if getattr(args, flag, None) is not None}
+    if getattr(args, "params", None) is not None and given:
+        flags = [f"--{flag.replace('_', '-')}" for flag in given]
+        raise ValueError(f"{', '.join(flags)} with --params: the params file sets it (or "
+                         f"{', '.join(f'--set {_FROM_PARAMS[flag]}=V' for flag in given)})")
+    if given.get("budget", 1) < 1 or args.jobs < 1:
         raise ValueError(f"--budget ({args.budget}) and --jobs ({args.jobs}) must be >= 1")
     run_meta = _run_meta(args)
     from ..bench.settings import parse_overrides
@@ -142,8 +137,8 @@ def _run(args: argparse.Namespace) -> int:
         from ..bench import to
 
         config = to.ToBenchConfig(worlds=tuple(args.worlds or to.DEFAULT_WORLDS), methods=args.methods,
-                                  trials=args.trials, budget=args.budget, max_iters=args.max_iters,
-                                  seed=args.seed, overrides=overrides, goals=tuple(args.goals))
+                                  trials=args.trials, max_iters=args.max_iters, seed=args.seed,
+                                  overrides=overrides, goals=tuple(args.goals), **given)
         to.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
                 run_meta=run_meta)
     else:
@@ -154,8 +149,7 @@ def _run(args: argparse.Namespace) -> int:
         if args.params is not None:
             config = mpc.from_params_file(args.params, **common)
         else:
-            config = mpc.MpcBenchConfig(**common, budget=args.budget, goal_distance=args.goal_distance,
-                                        lambda_u=args.lambda_u)
+            config = mpc.MpcBenchConfig(**common, **given)
         mpc.main(config, args.out, jobs=args.jobs, resume=args.resume, figures=not args.no_figures,
                  run_meta=run_meta)
     return 0
