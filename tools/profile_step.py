@@ -13,10 +13,16 @@ PYTHONPATH=that/checkout to profile that code with the same groups.
     .venv/bin/python tools/profile_step.py --fork-join
     .venv/bin/python tools/profile_step.py --alternate 3 --steps 4 --budgets 512,2048
     .venv/bin/python tools/profile_step.py --kernels --budgets 512,2048
+    .venv/bin/python tools/profile_step.py --scaling 5 --budgets 512,2048
 
 --kernels times the pairwise Bhattacharyya and the sample pipeline kernels alone (one thread,
 process CPU time, median over repeats) on the very inputs a step hands them (captured from steps
 on the latency scenes): per call and per pair-step / sample-step.
+
+--scaling ROUNDS asks what a second thread can give at all: wall time of the same captured kernel
+calls on 1 thread and on 2 (every call above the work threshold parallel, no adaptive choice),
+alternating for ROUNDS rounds, beside a compute-bound reference kernel (no memory traffic, no
+imbalance, one launch of ~0.1 s) that measures the machine's own 2-thread ceiling.
 
 --launches counts, per step, the kernel calls above the work threshold and the parallel regions
 actually launched (per kernel and estimated work); --fork-join times one launch of a trivial
@@ -206,6 +212,99 @@ def kernel_times(method: str, budget: int, steps: int, repeat: int = 15) -> list
     return lines
 
 
+def _captured_calls(method: str, budget: int, steps: int) -> tuple[dict, dict, dict]:
+    """The pairwise and pipeline kernel calls of ``steps`` steps per latency scene (after three
+    warm-up steps each), their real functions and the calls per step."""
+    from uge_mpc_ros import kernels
+    from uge_mpc_ros.bench.latency import scene
+    from uge_mpc_ros.bench.settings import method_settings
+    from uge_mpc_ros.controllers import make_controller
+    from uge_mpc_ros.cost import CostConfig
+    from uge_mpc_ros.dynamics import VehicleConfig
+
+    world, scenes = scene("mpc_1")
+    controller = make_controller(method, VehicleConfig(), CostConfig(),
+                                 **{**method_settings(method, budget, 0), "horizon": 80})
+    captured: dict[str, list[tuple]] = {"pairwise": [], "pipeline": []}
+    real = {"pairwise": kernels.pairwise_log_bc, "pipeline": kernels.sample_pipeline}
+
+    def capture(name):
+        def wrapper(*args, **kwargs):
+            captured[name].append((args, kwargs))
+            return real[name](*args, **kwargs)
+        return wrapper
+
+    for pose, costmap in scenes:
+        controller.reset()
+        for _ in range(3):
+            controller.step(pose, costmap, world.goals[0])
+        kernels.pairwise_log_bc, kernels.sample_pipeline = capture("pairwise"), capture("pipeline")
+        try:
+            for _ in range(steps):
+                controller.step(pose, costmap, world.goals[0])
+        finally:
+            kernels.pairwise_log_bc, kernels.sample_pipeline = real["pairwise"], real["pipeline"]
+    per_step = {name: len(calls) / (steps * len(scenes)) for name, calls in captured.items()}
+    return captured, real, per_step
+
+
+def _reference_kernel():
+    from numba import njit, prange
+
+    @njit(parallel=True, nogil=True)
+    def compute(x, reps):  # sin/exp per item, nothing shared: the best case for two threads
+        out = np.empty(x.shape[0])
+        for i in prange(x.shape[0]):
+            total, v = 0.0, x[i]
+            for r in range(reps):
+                total += np.sin(v + r) * np.exp(-v * 1e-3)
+            out[i] = total
+        return out
+    return compute
+
+
+def scaling(method: str, budgets: list[int], rounds: int) -> list[str]:
+    """Median wall time, 1 thread against 2, of the captured kernel calls and of a compute-bound
+    reference kernel, alternating thread counts round by round in one process."""
+    import numba
+
+    from uge_mpc_ros import kernels
+
+    kernels.set_adaptive(False)
+    kernels.set_threads(1)
+    compute, x = _reference_kernel(), np.random.default_rng(0).random(1024)
+    compute(x, 10)
+    cases = {}
+    for budget in budgets:
+        captured, real, per_step = _captured_calls(method, budget, 1)
+        for name, calls in captured.items():
+            cases[f"{name} kernel at {budget}"] = (real[name], calls, per_step[name])
+    times: dict[tuple[str, int], list[float]] = {}
+    for _ in range(rounds):
+        for threads in (1, 2):
+            kernels.set_threads(threads)
+            numba.set_num_threads(threads)
+            for label, (function, calls, per_step) in cases.items():
+                for args, kwargs in calls[:2]:  # compiled and warm on this thread count
+                    function(*args, **kwargs)
+                start = time.perf_counter()
+                for args, kwargs in calls:
+                    function(*args, **kwargs)
+                times.setdefault((label, threads), []).append(
+                    (time.perf_counter() - start) / len(calls) * per_step)
+            start = time.perf_counter()
+            compute(x, 20000)
+            times.setdefault(("reference (compute-bound)", threads), []).append(time.perf_counter() - start)
+    kernels.set_threads(1)
+    lines = [f"{method}, wall time, median of {rounds} alternating rounds (ms per step for the kernels; "
+             "ms per call for the reference)",
+             "| kernel | 1 thread | 2 threads | 1 / 2 threads |", "|---|---|---|---|"]
+    for label in list(cases) + ["reference (compute-bound)"]:
+        one, two = (1e3 * float(np.median(times[(label, t)])) for t in (1, 2))
+        lines.append(f"| {label} | {one:.3f} | {two:.3f} | x{one / two:.2f} |")
+    return lines
+
+
 def alternate(method: str, budget: int, rounds: int, steps: int) -> list[str]:
     """Wall time of a step, in one process alternating round by round: 1 thread, 2 threads with
     every call above the work threshold in parallel ("fixed"), 2 threads adaptive, and 2 threads
@@ -303,6 +402,9 @@ def main() -> None:
                              "without read-ahead in one process for ROUNDS rounds (--steps per scene)")
     parser.add_argument("--kernels", action="store_true",
                         help="CPU time of the pairwise and pipeline kernels alone on a step's inputs (1 thread)")
+    parser.add_argument("--scaling", type=int, default=0, metavar="ROUNDS",
+                        help="wall time of the captured kernel calls and of a compute-bound reference "
+                             "kernel on 1 and 2 threads, alternating for ROUNDS rounds")
     parser.add_argument("--fixed", action="store_true",
                         help="no adaptive choice: every call above the work threshold runs in parallel")
     args = parser.parse_args()
@@ -315,6 +417,10 @@ def main() -> None:
     if args.kernels:
         for b in args.budgets.split(","):
             print("\n".join(kernel_times(args.method, int(b), min(args.steps, 2))), flush=True)
+        print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
+        return
+    if args.scaling:
+        print("\n".join(scaling(args.method, [int(b) for b in args.budgets.split(",")], args.scaling)))
         print(f"load average at the end: {os.getloadavg()[0]:.1f} (1 min)")
         return
     if args.alternate:
