@@ -114,15 +114,15 @@ def ros_free(args: argparse.Namespace) -> int:
     import numpy as np
     import yaml
 
-    from uge_mpc_ros.commands.tune import flatten
     from uge_mpc_ros.navigator import Navigator
+    from uge_mpc_ros.params_file import load_node_params
     from uge_mpc_ros.path_metrics import loop_count, path_length, shortest_reference, spl
     from uge_mpc_ros.ros.params import settings_from_values
     from uge_mpc_ros.sim.closed_loop import SimConfig, simulate
     from uge_mpc_ros.world import World, resolve_world_path
 
     root = Path(__file__).resolve().parents[1]
-    values = flatten(yaml.safe_load((root / "config/uge_mpc.yaml").read_text())["/**"]["ros__parameters"])
+    values = load_node_params(root / "config/uge_mpc.yaml")  # what the controller node takes from it
     for item in args.set:
         name, _, text = item.partition("=")
         values[name] = yaml.safe_load(text)

@@ -80,8 +80,8 @@ MUTANTS: list[Mutant] = [
            "the covering circles get the half width as radius: their union no longer covers the "
            "rectangle's corners (the footprint under-approximated)"),
     Mutant("b4b_stage_monitor_recovering_dropped", "uge_mpc_ros/command_stage.py",
-           "self.stopping_path_collides(pose, command, costmap, recovering)):",
-           "self.stopping_path_collides(pose, command, costmap)):",
+           "self.stopping_path_collides(pose, moving, costmap, recovering))",
+           "self.stopping_path_collides(pose, moving, costmap))",
            "the monitor is not told a recovery is reversing: a truck stopped against an obstacle cannot back "
            "out of the contact (argument not passed on)"),
     Mutant("b4b_goal_in_obstacle_strict", "uge_mpc_ros/goal.py",
@@ -147,7 +147,7 @@ MUTANTS: list[Mutant] = [
            "if status in WARN_STATUSES or deadline_miss or faults:",
            "if status in WARN_STATUSES or deadline_miss:",
            "a driving cycle with refused input reports OK instead of WARN (dropped condition)"),
-    Mutant("b4b_tf_base_pose_y_sign", "uge_mpc_ros/ros/tf_listener.py",
+    Mutant("b4b_tf_base_pose_y_sign", "uge_mpc_ros/frames.py",
            "return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), \"\"",
            "return np.array([x + c * offset.x + s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), \"\"",
            "the base pose from an odometry of another child frame rotates the lateral offset with the wrong sign"),
