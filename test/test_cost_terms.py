@@ -155,7 +155,8 @@ def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() 
     result = trajectory_cost(states_at(0.05, 0.15, 0.25, 0.35), controls, strip(marked=(1,)), np.array([1.05, 0.0]),
                              config, np.ones(2), np.zeros(2), breakdown=True)
     shares = result.breakdown(0)
-    assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0, "braking": 0.0}, rel=1e-12)
+    assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0, "braking": 0.0,
+                              "monitor": 0.0}, rel=1e-12)
     assert result.total[0] == pytest.approx(150039.0, rel=1e-12)
     assert result.collided[0] and not result.reached[0] and result.end_index[0] == 3
 
@@ -255,7 +256,7 @@ def test_random_batches_match_the_reference(seed: int, lambda_u: float) -> None:
 def test_cost_terms_follow_the_config() -> None:
     terms = cost_terms(CostConfig(lambda_obs=5.0, lambda_dist=2.0, lambda_u=1.5, c_collided=9.0,
                                   goal_distance="geodesic"), np.array([1.0, 2.0]))
-    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking"]
+    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking", "monitor"]
     assert (terms[0].weight, terms[0].c_collided) == (5.0, 9.0)
     assert (terms[1].weight, terms[1].distance) == (2.0, "geodesic")
     assert terms[2].weight == 1.5 and terms[2].scale.tolist() == [1.0, 2.0]
@@ -272,12 +273,12 @@ def test_the_plan_carries_its_cost_per_term(method: str) -> None:
     cost = CostConfig(lambda_u=5.0)
     controller = make_controller(method, cost=cost, horizon=20, sample_budget=256, seed=3)
     plan = controller.step(np.zeros(3), cm, np.array([4.0, 0.0]))
-    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking"}
+    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor"}
     assert sum(plan.cost_terms.values()) == pytest.approx(plan.cost, rel=1e-12)
     assert not plan.collided and not plan.reached
     assert plan.cost_terms["obstacle"] == pytest.approx(cost.lambda_obs * cm.footprint_cost(plan.states).sum(), rel=1e-12)
     assert plan.cost_terms["obstacle"] > 0 and plan.cost_terms["smoothness"] > 0
     keys = cost_term_values(plan)
-    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_obstacle", "cost_smoothness"]
+    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_monitor", "cost_obstacle", "cost_smoothness"]
     assert float(keys["cost_obstacle"]) == pytest.approx(plan.cost_terms["obstacle"], rel=1e-5)
     assert cost_term_values(None) == {}

@@ -46,6 +46,37 @@ from .recovery import leaves_contact, reversing_vehicle
 
 
 @dataclass(frozen=True)
+class StoppingRule:
+    """The collision monitor's test of a command: held for ``reaction_time``, then braked at
+    ``decel`` to a stop with the steering held, rolled out on ``vehicle`` every ``dt``. One rule
+    for the monitor (one command) and the planner's ``cost.lambda_monitor`` term (a batch of
+    first controls), so both judge a command alike."""
+
+    vehicle: VehicleConfig
+    reaction_time: float
+    decel: float  # m/s^2; inf: the ideal actuator stops at once
+    dt: float
+
+    def paths(self, pose: np.ndarray, commands: np.ndarray) -> np.ndarray:
+        """(B, N, 3) stopping paths of ``commands`` (B, 2) from ``pose``; a slower command's path
+        ends in its stop repeated (as long as the fastest one's)."""
+        commands = np.asarray(commands, dtype=float).reshape(-1, 2)
+        speed = commands[:, 0]
+        reaction = max(1, math.ceil(self.reaction_time / self.dt))
+        finite = math.isfinite(self.decel)
+        braking = math.ceil(float(np.abs(speed).max()) / (self.decel * self.dt)) if finite and speed.size else 0
+        braked = np.sign(speed)[:, None] * np.maximum(
+            np.abs(speed)[:, None] - self.decel * self.dt * np.arange(1, braking + 1)[None, :], 0.0)
+        speeds = np.concatenate([np.repeat(speed[:, None], reaction, axis=1), braked], axis=1)
+        controls = np.stack([speeds, np.repeat(commands[:, 1:], speeds.shape[1], axis=1)], axis=-1)
+        return BicycleModel(self.vehicle, self.dt).rollout(np.asarray(pose, float), controls)[:, 1:]
+
+    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap) -> np.ndarray:
+        """(B,) bool: the stopping path of each command meets a mapped obstacle."""
+        return costmap.collides(self.paths(pose, commands)).any(axis=1)
+
+
+@dataclass(frozen=True)
 class ShapedCommand:
     command: np.ndarray  # (2,) [v, delta] to publish
     acceleration: float  # m/s^2 magnitude of the speed change limit in force (AckermannDrive)
@@ -66,6 +97,10 @@ class CommandStage:
         # for a recovery of a forward-only planner (prediction and monitor roll out with it).
         self.motion_vehicle = reversing_vehicle(vehicle, reverse_speed)
         self.reverse_actuator = ActuatorModel(self.motion_vehicle, model_dt)
+        # finer than the controller: the footprint must not skip a wall; braked at max_decel,
+        # not emergency_decel (the module docstring says why)
+        self.rule = StoppingRule(self.motion_vehicle, self.safety_time,
+                                 vehicle.max_decel if vehicle.actuator_limits else math.inf, 0.5 * self.model_dt)
         self.previous = np.zeros(2)  # the command published last
         # The speed the truck may still have (signed): the published speed, or, where that fell
         # faster than max_decel (emergency braking), the speed slowed at max_decel only.
@@ -152,16 +187,12 @@ class CommandStage:
     def stopping_path(self, pose: np.ndarray, command: np.ndarray) -> np.ndarray:
         """The states (N, 3) the monitor checks for ``command`` from ``pose``: held for
         ``safety_time``, then braked at ``max_decel`` (not ``emergency_decel``: the module
-        docstring says why) to a stop, the steering held."""
-        dt = 0.5 * self.model_dt  # finer than the controller: the footprint must not skip a wall
-        speed = float(command[0])
-        reaction = max(1, math.ceil(self.safety_time / dt))
-        decel = self.vehicle.max_decel if self.vehicle.actuator_limits else math.inf
-        braking = 0 if not math.isfinite(decel) else math.ceil(abs(speed) / (decel * dt))
-        speeds = np.concatenate([np.full(reaction, speed),
-                                 np.sign(speed) * np.maximum(abs(speed) - decel * dt * np.arange(1, braking + 1), 0.0)])
-        controls = np.column_stack([speeds, np.full(speeds.size, command[1])])
-        return BicycleModel(self.motion_vehicle, dt).rollout(np.asarray(pose, float), controls[None])[0, 1:]
+        docstring says why) to a stop, the steering held (``self.rule``)."""
+        return self.rule.paths(pose, np.asarray(command, float)[None])[0]
+
+    def planner_rule(self) -> StoppingRule | None:
+        """The rule for the planner's ``cost.lambda_monitor`` term (None: the monitor is off)."""
+        return self.rule if self.safety_time > 0 else None
 
     def _acceleration_limit(self, command: np.ndarray, emergency: bool) -> float:
         if emergency:

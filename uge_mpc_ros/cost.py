@@ -15,7 +15,10 @@ In the spirit of Nav2's critics (without plugin loading), each part is a term th
 - :class:`SmoothnessTerm`: lambda_u ||(u_{t-1} - u_{t-2}) / scale||^2 (the action regulariser);
 - :class:`BrakingTerm`: lambda_brake C_obs of the footprint one stopping distance ahead of x_t
   (not in the paper; 0 in its tables): a plan the truck could not stop on is costed before the
-  collision monitor has to stop it.
+  collision monitor has to stop it;
+- :class:`MonitorTerm`: lambda_monitor once for a sample whose first control the collision
+  monitor would brake (its stopping path meets a mapped obstacle; not in the paper, 0 in its
+  tables): the plan picks a first command the monitor passes where one is at hand.
 
 The trajectory-level rules (:func:`trajectory_rules`: the collision latch and the goal stop)
 are applied once, on top of all terms: from the first colliding state on each term takes its
@@ -52,6 +55,11 @@ class CostConfig:
     lambda_brake: float = field(default=0.0, metadata=param(
         "weight of the braking-clearance cost: C_obs of the footprint v^2 / (2 max_decel) ahead of each planned "
         "state, so plans slow down where the truck could not stop (0: off, the paper's)", range=(0.0, 1e9)))
+    # the collision monitor's rule in the plan, not in the paper (0: its tables); the vehicle file sets it
+    lambda_monitor: float = field(default=0.0, metadata=param(
+        "cost added once to a sample whose first control the collision monitor would brake (its stopping path, "
+        "held safety_time and braked at max_decel, meets a mapped obstacle), so plans choose commands the monitor "
+        "passes instead of emergency stops (0: off, the paper's; nothing without safety_time)", range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
@@ -61,7 +69,7 @@ class CostConfig:
         "costmap)", choices=GOAL_DISTANCES))  # the paper's; "geodesic": cost-to-go around obstacles
 
     def __post_init__(self) -> None:
-        for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "c_collided"):
+        for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "lambda_monitor", "c_collided"):
             value = getattr(self, name)
             if not (value >= 0 and math.isfinite(value)):
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
@@ -195,14 +203,53 @@ class BrakingTerm:
         return None
 
 
+class StoppingCheck(Protocol):
+    """The collision monitor's test (command_stage.StoppingRule)."""
+
+    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap) -> np.ndarray:
+        """(B,) bool: the stopping path of each of ``commands`` (B, 2) from ``pose`` meets an obstacle."""
+        ...
+
+
+@dataclass(frozen=True)
+class MonitorTerm:
+    """lambda_monitor at entry 1 (what u_0 leads to) of every sample whose first control the
+    collision monitor would brake: ``rule`` is the monitor's own test (the command held for
+    safety_time, then braked at max_decel with the steering held), applied from the state now.
+    Without a rule (the monitor off) it adds nothing. Not latched. The monitor tests the speed
+    the truck may still have (``CommandStage.rolling_speed``), the term the planned u_0: they
+    differ only just after an emergency stop, when the monitor is the stricter one."""
+
+    weight: float
+    rule: StoppingCheck | None = None
+    name: str = "monitor"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        out = np.zeros(inputs.states.shape[:2])
+        if self.rule is None or inputs.controls.shape[1] == 0:
+            return out
+        starts, first = inputs.states[:, 0], inputs.controls[:, 0]
+        if (starts == starts[0]).all():  # a batch rolled out from one state: one batched test
+            hits = self.rule.collides(starts[0], first, inputs.costmap)
+        else:
+            hits = np.array([self.rule.collides(s, u[None], inputs.costmap)[0] for s, u in zip(starts, first)])
+        out[:, 1] = self.weight * hits
+        return out
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> None:
+        return None
+
+
 def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
-               braking_decel: float = math.inf) -> tuple[CostTerm, ...]:
+               braking_decel: float = math.inf, stopping: StoppingCheck | None = None) -> tuple[CostTerm, ...]:
     """The terms of ``config`` in the paper's order (the order their values are added in), then
-    the braking clearance (``braking_decel``: the vehicle's max_decel)."""
+    the braking clearance (``braking_decel``: the vehicle's max_decel) and the monitor's rule
+    (``stopping``: the command stage's, None when the monitor is off)."""
     return (ObstacleTerm(config.lambda_obs, config.c_collided),
             GoalDistanceTerm(config.lambda_dist, config.goal_distance),
             SmoothnessTerm(config.lambda_u, control_scale),
-            BrakingTerm(config.lambda_brake, braking_decel))
+            BrakingTerm(config.lambda_brake, braking_decel),
+            MonitorTerm(config.lambda_monitor, stopping))
 
 
 # -- the trajectory-level rules ----------------------------------------------------------------
@@ -333,6 +380,7 @@ def trajectory_cost(
     previous_command: np.ndarray | None = None,
     breakdown: bool = False,
     braking_decel: float = math.inf,
+    stopping: StoppingCheck | None = None,
 ) -> CostResult:
     """Cost of states (B, T+1, 3) driven by controls (B, T, 2) towards goal (2,).
 
@@ -340,8 +388,10 @@ def trajectory_cost(
     scale||^2, with u_{-1} = ``previous_command`` (the command in effect; default: u_0, so the
     first change is free), summed over the counted steps. ``breakdown``: keep what
     :meth:`CostResult.breakdown` needs. ``braking_decel``: the deceleration of the braking
-    clearance (VehicleConfig.max_decel; the term is off with ``lambda_brake`` 0).
+    clearance (VehicleConfig.max_decel; the term is off with ``lambda_brake`` 0). ``stopping``: the
+    collision monitor's test for ``lambda_monitor`` (None: that term adds nothing).
     """
     inputs = CostInputs(states, controls, costmap, goal, previous_command)
-    return evaluate_terms(inputs, cost_terms(config, control_scale, braking_decel), config.goal_radius, breakdown)
+    return evaluate_terms(inputs, cost_terms(config, control_scale, braking_decel, stopping), config.goal_radius,
+                          breakdown)
 

@@ -240,6 +240,7 @@ class Navigator:
         self.controller = self._make_controller(settings)
         self.map = RollingCostmap(settings.local_map, settings.vehicle)
         self.stage = self._make_stage(settings)
+        self.controller.stopping_rule = self.stage.planner_rule()
         self._pending: NavigatorSettings | None = None
         self._faults: list[str] = []  # inputs refused (or cleaned) since the last cycle; shared by the units
         self.gate = InputGate(self._gate_config(settings), self._faults, self._restart_track)
@@ -562,6 +563,7 @@ class Navigator:
             previous, rolling = self.stage.previous, self.stage.rolling  # limits change; the truck's motion does not
             self.stage = self._make_stage(new)
             self.stage.reset(previous, rolling)
+        self.controller.stopping_rule = self.stage.planner_rule()  # a new controller, or a new monitor
         if (new.local_map, new.vehicle) != (old.local_map, old.vehicle):
             fresh = RollingCostmap(new.local_map, new.vehicle)
             if new.local_map == old.local_map:  # same grid: keep the evidence, new footprint

@@ -155,6 +155,9 @@ class Controller(ABC):
         # The command the vehicle executes now: every sequence starts from it (actuator.py).
         # The navigator sets it each cycle to the command it last published.
         self.command_in_effect = np.zeros(2)
+        # The collision monitor's test for cost.lambda_monitor (cost.MonitorTerm); the navigator
+        # sets it from its command stage (None: the monitor is off, the term adds nothing).
+        self.stopping_rule = None
         self.nominal = np.zeros((config.horizon, 2))
         self.reset()
 
@@ -272,7 +275,8 @@ class Controller(ABC):
         ``_plan`` asks for them (once per cycle), never a sample batch, whatever its size. A
         subclass that overrides this takes ``breakdown`` too (checked at class creation)."""
         return trajectory_cost(states, controls, costmap, goal, self.cost_config, self.noise_std,
-                               self.command_in_effect, breakdown=breakdown, braking_decel=self.vehicle.max_decel)
+                               self.command_in_effect, breakdown=breakdown, braking_decel=self.vehicle.max_decel,
+                               stopping=self.stopping_rule)
 
     def __init_subclass__(cls, **kwargs) -> None:
         super().__init_subclass__(**kwargs)

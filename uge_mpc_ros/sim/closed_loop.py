@@ -118,6 +118,7 @@ def _navigator_around(controller: Controller, config: SimConfig) -> Navigator:
     base = navigator_settings(method, {}, controller.vehicle, controller.cost_config, config)
     navigator = Navigator(replace(base, controller=controller.config))
     navigator.controller = controller
+    controller.stopping_rule = navigator.stage.planner_rule()  # as for the navigator's own controller
     return navigator
 
 
