@@ -33,6 +33,12 @@ from rosbags.rosbag2 import Reader, ReaderError, StoragePlugin, Writer
 from rosbags.serde import SerdeError
 from rosbags.typesys import Stores, TypesysError, get_types_from_msg, get_typestore
 
+try:  # rosbags' sqlite3 storage reads through apsw, whose errors are not sqlite3.Error
+    from apsw import Error as _ApswError
+except ImportError:  # pragma: no cover - a rosbags without apsw uses the standard sqlite3
+    class _ApswError(Exception):
+        pass
+
 # What a closed-loop run records: topic -> message type.
 TOPICS: dict[str, str] = {
     "/scan": "sensor_msgs/msg/LaserScan",
@@ -125,9 +131,10 @@ class BagError(ValueError):
 
 
 # What a damaged bag raises inside rosbags / sqlite / the CDR decoder (rosbags' ROS 1 reader
-# checks its records with assert; lz4 raises RuntimeError). Only the reading is inside the try.
-_READ_ERRORS = (ReaderError, Reader1Error, SerdeError, TypesysError, sqlite3.Error, struct.error, KeyError,
-                IndexError, ValueError, OSError, EOFError, AssertionError, RuntimeError)
+# checks its records with assert; lz4 raises RuntimeError; a .db3 cut short raises apsw's
+# CorruptError while its rows are read). Only the reading is inside the try.
+_READ_ERRORS = (ReaderError, Reader1Error, SerdeError, TypesysError, sqlite3.Error, _ApswError, struct.error,
+                KeyError, IndexError, ValueError, OSError, EOFError, AssertionError, RuntimeError)
 
 
 def _unreadable(path: str | Path, exc: Exception) -> BagError:
