@@ -69,6 +69,9 @@ class Spec:
     # base_frame, published on /tf_static as base_frame -> name unless odom_child_tf is False
     odom_child: tuple[str, float, float, float] | None = None
     odom_child_tf: bool = True
+    tf_prefix: str = ""  # a namespaced robot's TF: /robot1/tf, /robot1/tf_static
+    unset_odom_stamps: tuple[int, ...] = ()  # these odometry messages (and their /tf) have header stamp 0
+    unset_scan_stamps: tuple[int, ...] = ()  # these scans have header stamp 0
     extra: list = field(default_factory=list)  # (topic, msgtype, log_ns, message) written as well
 
     @property
@@ -227,7 +230,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
     n_odom = int(spec.duration * spec.odom_hz) + 1
     for k in range(n_odom):
         t = k / spec.odom_hz
-        ns, pose = stamp(t), pose_at(spec, t)
+        ns, pose = (0 if k in spec.unset_odom_stamps else stamp(t)), pose_at(spec, t)
         if spec.odom_topic is not None:
             child, reported = spec.base_frame, pose
             if spec.odom_child is not None:
@@ -237,13 +240,13 @@ def write_bag(path: Path, spec: Spec) -> Path:
             events.append((logged(t), 2, spec.odom_topic, "nav_msgs/msg/Odometry",
                            out.odometry(ns, spec.odom_frame, child, reported, spec.speed)))
         if spec.odom_on_tf:
-            tr = out.transform(stamp(t, odom_tf=True), spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
+            tr = out.transform(0 if k in spec.unset_odom_stamps else stamp(t, odom_tf=True), spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
                                quaternion_of(yaw=float(pose[2])))
             events.append((logged(t), 3, "/tf", tf_type, out.tf(tf_type, [tr])))
     n_scan = int(spec.duration * spec.scan_hz) + 1
     for k in range(n_scan):
         t = k / spec.scan_hz
-        ns = stamp(t)
+        ns = 0 if k in spec.unset_scan_stamps else stamp(t)
         ranges = (swept_ranges(spec, t) if spec.sweep else ranges_at(spec, pose_at(spec, t))).astype(np.float32)
         if spec.nan_fraction > 0:
             ranges[rng.random(ranges.size) < spec.nan_fraction] = np.nan
@@ -257,7 +260,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
     for topic, msgtype, log_ns, msg in spec.extra:
         events.append((log_ns, 9, topic, msgtype, msg))
     for log_ns, _, topic, msgtype, msg in sorted(events, key=lambda e: (e[0], e[1])):
-        out.write(topic, msgtype, log_ns, msg)
+        out.write(spec.tf_prefix + topic if topic in ("/tf", "/tf_static") else topic, msgtype, log_ns, msg)
     out.close()
     return path
 

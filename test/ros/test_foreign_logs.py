@@ -9,9 +9,10 @@ import math
 import shutil
 
 import numpy as np
-from foreign_bags import POST, Spec, bag_path, cell_occupied, write_bag
+from foreign_bags import POST, Spec, bag_path, cell_occupied, pose_at, write_bag
 
 from uge_mpc_ros.cli import main as cli_main
+from uge_mpc_ros.ros.replay import load_bag, replay_bag
 
 
 def _bag(tmp_path, name="log", **kw):
@@ -50,3 +51,58 @@ def test_a_sqlite3_bag_cut_short_anywhere_near_its_end_is_one_error_line_or_a_re
             assert "driving" in out, out
         else:
             _one_error_line(code, err, str(bag), "cannot be read")
+
+
+# -- TF -------------------------------------------------------------------------------------------
+def test_a_namespaced_robots_tf_gives_the_mount_of_a_backwards_lidar(tmp_path):
+    """A namespaced robot records /robot1/scan, /robot1/odom, /robot1/tf and /robot1/tf_static.
+    The LiDAR faces backwards (yaw pi in TF): the post ahead-left of the truck must be mapped
+    where it stands in the odometry frame, not mirrored behind the truck by the forward-facing
+    lidar_* parameters (as when the bag's TF was ignored)."""
+    bag = _bag(tmp_path, fmt="mcap", scan_topic="/robot1/scan", odom_topic="/robot1/odom", tf_prefix="/robot1",
+               mount=(0.3, 0.1, math.pi, False))
+    data = load_bag(bag)
+    assert abs(abs(data.scans[0][1].mount.yaw) - math.pi) < 1e-9
+    assert any("/robot1/tf_static" in n for n in data.notes), data.notes
+    result = replay_bag(bag)
+    assert cell_occupied(result.costmap, POST[0] - POST[2], POST[1])  # the face the truck sees
+    x, y, th = result.poses[-1]
+    behind = (x - (POST[0] - x) , y - (POST[1] - y))  # the post mirrored through the truck
+    assert not cell_occupied(result.costmap, *behind, radius=0.3)
+
+
+def test_the_namespaced_tf_is_the_odometry_without_an_odometry_topic(tmp_path):
+    bag = _bag(tmp_path, fmt="sqlite3", scan_topic="/robot1/scan", odom_topic=None, odom_on_tf=True,
+               tf_prefix="/robot1", duration=1.5)
+    data = load_bag(bag)
+    assert data.odom_source == "/tf odom -> base_link" and len(data.odom) == 31
+    assert np.allclose(data.odom[-1][1], pose_at(Spec(duration=1.5), 1.5))
+
+
+# -- stamps ---------------------------------------------------------------------------------------
+def test_messages_with_an_unset_stamp_are_skipped_not_a_restarted_log(tmp_path):
+    """A driver publishes a few messages with header stamp 0 (its clock not yet set: a micro-ROS
+    board before its time sync). The node cannot use them (odometry older than the previous one
+    is refused as out of order, a scan stamped 0 is stale); replay skips them with a note instead
+    of refusing the whole log as "restarted or looped", and replays the rest as the clean log."""
+    clean = load_bag(_bag(tmp_path, "clean", fmt="mcap", duration=2.0))
+    bag = _bag(tmp_path, "unset", fmt="mcap", duration=2.0, unset_odom_stamps=(0, 17, 18), unset_scan_stamps=(9,))
+    data = load_bag(bag)
+    keep = [o for k, o in enumerate(clean.odom) if k not in (0, 17, 18)]
+    assert [t for t, _ in data.odom] == [t for t, _ in keep]
+    assert np.array_equal([p for _, p in data.odom], [p for _, p in keep])
+    assert [t for t, _ in data.scans] == [t for k, (t, _) in enumerate(clean.scans) if k != 9]
+    assert any("3 message(s) on /odom" in n and "stamp 0" in n for n in data.notes), data.notes
+    assert any("1 message(s) on /scan" in n and "stamp 0" in n for n in data.notes), data.notes
+    result = replay_bag(bag)
+    assert np.isfinite([c.command for c in result.cycles]).all()
+    assert result.cycles[0].stamp_ns == keep[0][0]  # the grid starts at the first real stamp, not at 0
+    assert any(c.status == "driving" for c in result.cycles)
+    assert cell_occupied(result.costmap, POST[0] - POST[2], POST[1])
+
+
+def test_odometry_from_tf_with_an_unset_stamp_is_skipped(tmp_path):
+    bag = _bag(tmp_path, fmt="mcap", odom_topic=None, odom_on_tf=True, duration=1.5, unset_odom_stamps=(10,))
+    data = load_bag(bag)
+    assert len(data.odom) == 30 and all(t > 0 for t, _ in data.odom)
+    assert any("/tf" in n and "stamp 0" in n for n in data.notes), data.notes

@@ -36,6 +36,7 @@ from .bag import TOPICS, BagError, bag_topics, read_messages
 from .params import default_values, goal_from_values, settings_from_values
 
 _OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
+_TF = ("/tf", "/tf_static")
 SCAN_TYPE, ODOM_TYPE, GOAL_TYPE = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped"
 _GOAL_TOLERANCE = NavigatorConfig().goal_tolerance  # a goal in another frame moves when its transform moves more
 GOAL_TOPICS = ("/goal_pose", "/move_base_simple/goal")  # Nav2 / RViz 2, and RViz of ROS 1
@@ -190,17 +191,27 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     goal_topics = [t for t in GOAL_TOPICS if topics.get(t, ("", 0))[0] == GOAL_TYPE]
     own = [t for t in _OWN if t in topics and topics[t][0] == TOPICS[t]]
     data.notes += [f"{t} ignored: type {topics[t][0]}, not {TOPICS[t]}" for t in _OWN if t in topics and t not in own]
-    wanted = {scan_topic, *goal_topics, *own, *([odom_topic] if odom_topic else [])}
+    tf_roles = {t: t for t in _TF if t in own}  # the bag's TF topic -> the node's (/tf or /tf_static)
+    if not tf_roles:
+        tf_roles = _namespaced_tf(topics, scan_topic)
+        if tf_roles:
+            data.notes.append(f"TF from {', '.join(sorted(tf_roles))}: the bag has no /tf or /tf_static, and "
+                              f"these are in the namespace of {scan_topic} (the node subscribes /tf and /tf_static)")
+    wanted = {scan_topic, *goal_topics, *own, *tf_roles, *([odom_topic] if odom_topic else [])}
 
     statics: list[tuple] = []  # transforms of /tf_static: (parent, child, xyz, q, stamp)
     events: list[tuple[int, int, str, Any]] = []  # (log ns, order, kind, payload): /tf, scans, goals
     odom_msgs: list[tuple[int, np.ndarray, str, str]] = []  # (stamp, pose, frame, child)
     last: dict[str, int] = {}
+    unset: dict[str, int] = {}  # topic -> messages with header stamp 0, skipped
     first_log: int | None = None
     for m in read_messages(path, wanted):
         first_log = m.log_ns if first_log is None else first_log
         if m.topic in (scan_topic, odom_topic):
             ns = cv.stamp_ns(m.msg.header.stamp)
+            if ns == 0:  # an unset stamp (a driver before its clock is set): the node cannot use it either
+                unset[m.topic] = unset.get(m.topic, 0) + 1
+                continue
             _check_monotonic(m.topic, last, ns, m.log_ns - first_log)
         if m.topic == odom_topic:
             odom_msgs.append((ns, cv.pose_of_odom(m.msg), m.msg.header.frame_id, m.msg.child_frame_id))
@@ -208,12 +219,12 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
             events.append((m.log_ns, 1, "odom", (ns, odom_msgs[-1][1], m.msg.child_frame_id.lstrip("/"))))
         elif m.topic == scan_topic:
             events.append((m.log_ns, 1, "scan", (ns, cv.scan_of_msg(m.msg), m.msg.header.frame_id)))
-        elif m.topic in ("/tf_static", "/tf"):
+        elif m.topic in tf_roles:
             tfs = [(t.header.frame_id.lstrip("/"), t.child_frame_id.lstrip("/"),
                     (t.transform.translation.x, t.transform.translation.y, t.transform.translation.z),
                     (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w),
                     cv.stamp_ns(t.header.stamp)) for t in m.msg.transforms]
-            if m.topic == "/tf_static":  # latched: the node has them from the start
+            if tf_roles[m.topic] == "/tf_static":  # latched: the node has them from the start
                 statics += tfs
             else:
                 events.append((m.log_ns, 0, "tf", tfs))
@@ -230,6 +241,7 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
             events.append((m.log_ns, 2, "goal", (cv.goal_of_pose(m.msg), m.msg.header.frame_id)))
     events.sort(key=lambda e: (e[0], e[1]))
     data.scan_topic = scan_topic
+    data.notes += [_unset_note(topic, n) for topic, n in unset.items()]
 
     edges = {child: parent for parent, child, *_ in statics}
     edges.update({child: parent for _, _, kind, tfs in events if kind == "tf" for parent, child, *_ in tfs})
@@ -261,6 +273,23 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
     data.cycles.sort(key=lambda rec: rec["stamp_ns"])
     data.notes += _scan_notes(data)
     return data
+
+
+def _namespaced_tf(topics: dict[str, tuple[str, int]], scan_topic: str) -> dict[str, str]:
+    """A namespaced robot's TF (``/robot1/tf``, ``/robot1/tf_static``) in the scan topic's
+    namespace or the nearest one above it: bag topic -> the node's topic ({} if none)."""
+    ns = scan_topic.rsplit("/", 1)[0]
+    while ns:
+        found = {ns + t: t for t in _TF if topics.get(ns + t, ("", 0))[0] == TOPICS[t]}
+        if found:
+            return found
+        ns = ns.rsplit("/", 1)[0]
+    return {}
+
+
+def _unset_note(topic: str, count: int) -> str:
+    return (f"{count} message(s) on {topic} with header stamp 0 (unset: the driver's clock not yet set) skipped; "
+            f"the node cannot use them either (odometry older than the previous one, a stale scan)")
 
 
 def _check_monotonic(topic: str, last: dict[str, int], ns: int, offset_ns: int) -> None:
@@ -312,6 +341,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     mounts: dict[tuple[str, int], tuple[PlanarMount | None, str, bool]] = {}
     without, refused_mounts, changes, previous = {}, {}, 0, ...
     last_tf: dict[str, int] = {}
+    unset_tf = 0  # /tf updates of the odometry chain with stamp 0, skipped
     odom_refused: dict[str, int] = {}
     anchor: tuple[str, float, float] | None = None  # a goal sent in another frame: it follows that frame (as on the node)
     for log_ns, _, kind, payload in events:
@@ -334,7 +364,9 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
                 if moved_goal is not None and float(np.hypot(*(moved_goal - data.goals[-1][1]))) > _GOAL_TOLERANCE:
                     data.goals.append((log_ns - delay, np.asarray(moved_goal, dtype=float)))
             moved = [ns for _, child, _, _, ns in payload if child in links]
-            if moved:
+            if moved and max(moved) == 0:  # unset stamps: the tree keeps the newer transform, no sample
+                unset_tf += 1
+            elif moved:
                 _check_monotonic("/tf", last_tf, max(moved), log_ns - events[0][0])
                 try:
                     t = tree.lookup(data.odom_frame, data.base_frame)
@@ -370,6 +402,8 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
                 data.notes.append(f"goal in frame {frame!r} is ({goal[0]:.2f}, {goal[1]:.2f}) in {data.odom_frame!r}")
             data.goals.append((log_ns - delay, np.asarray(goal, dtype=float)))
             anchor = sent
+    if unset_tf:
+        data.notes.append(_unset_note(f"/tf {data.odom_frame} -> {data.base_frame}", unset_tf))
     for link, why in refused.items():
         data.notes.append(f"TF {link} refused: {why}")
     for why, n in odom_refused.items():
