@@ -72,6 +72,7 @@ class Spec:
     tf_prefix: str = ""  # a namespaced robot's TF: /robot1/tf, /robot1/tf_static
     unset_odom_stamps: tuple[int, ...] = ()  # these odometry messages (and their /tf) have header stamp 0
     unset_scan_stamps: tuple[int, ...] = ()  # these scans have header stamp 0
+    scan_clock_offset: float = 0.0  # s: the LiDAR driver stamps on its own clock, this far off the odometry's
     extra: list = field(default_factory=list)  # (topic, msgtype, log_ns, message) written as well
 
     @property
@@ -246,7 +247,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
     n_scan = int(spec.duration * spec.scan_hz) + 1
     for k in range(n_scan):
         t = k / spec.scan_hz
-        ns = 0 if k in spec.unset_scan_stamps else stamp(t)
+        ns = 0 if k in spec.unset_scan_stamps else stamp(t) + int(round(spec.scan_clock_offset * 1e9))
         ranges = (swept_ranges(spec, t) if spec.sweep else ranges_at(spec, pose_at(spec, t))).astype(np.float32)
         if spec.nan_fraction > 0:
             ranges[rng.random(ranges.size) < spec.nan_fraction] = np.nan

@@ -106,3 +106,14 @@ def test_odometry_from_tf_with_an_unset_stamp_is_skipped(tmp_path):
     data = load_bag(bag)
     assert len(data.odom) == 30 and all(t > 0 for t, _ in data.odom)
     assert any("/tf" in n and "stamp 0" in n for n in data.notes), data.notes
+
+
+def test_scans_on_a_clock_behind_the_odometry_are_named_stale_in_the_error(tmp_path, capsys):
+    """The LiDAR's computer stamps 5 s behind the odometry's (clocks not synchronised): every
+    scan is stale when its cycle comes. The one error line names that (the refusal of nearly
+    every scan, whatever its age), not the flood cap that dropped the scans queued before the
+    first odometry once."""
+    bag = _bag(tmp_path, fmt="mcap", scan_clock_offset=-5.0)
+    code, _, err = _cli(capsys, bag, "--out", tmp_path / "out")
+    _one_error_line(code, err, "no scan on /scan could be used", "s old (stale_timeout 0.5 s)")
+    assert "skipped: more than" not in err

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from bisect import bisect_right
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -145,6 +146,17 @@ def _fault_counts(cycles: list[ReplayCycle], top: int = 6) -> dict[str, int]:
         for f in c.faults:
             counts[f] = counts.get(f, 0) + 1
     return dict(sorted(counts.items(), key=lambda kv: -kv[1])[:top])
+
+
+def _main_fault(cycles: list[ReplayCycle]) -> str | None:
+    """The most frequent fault, those that differ only in their numbers counted as one (every
+    scan of a LiDAR on another clock is refused with its own age), as its latest instance."""
+    groups: dict[str, tuple[int, str]] = {}
+    for c in cycles:
+        for f in c.faults:
+            key = re.sub(r"\d+(\.\d+)?", "#", f)
+            groups[key] = (groups.get(key, (0, f))[0] + 1, f)
+    return max(groups.values(), key=lambda g: g[0])[1] if groups else None
 
 
 def choose_topic(topics: dict[str, tuple[str, int]], wanted: str | None, default: str, msgtype: str,
@@ -539,8 +551,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     except RuntimeError:
         costmap = None
     if not any(c.scans_fused for c in cycles):
-        counts = _fault_counts(cycles, top=1)
-        why = next(iter(counts), "no scan reached a cycle")
+        why = _main_fault(cycles) or "no scan reached a cycle"
         raise ValueError(f"{path}: no scan on {data.scan_topic} could be used in {len(cycles)} cycles ({why})")
     poses = np.array([p for _, p in data.odom])
     return ReplayResult(Path(path), mode, nav.settings.method, cycles, poses, costmap, plans,
