@@ -117,3 +117,17 @@ def test_scans_on_a_clock_behind_the_odometry_are_named_stale_in_the_error(tmp_p
     code, _, err = _cli(capsys, bag, "--out", tmp_path / "out")
     _one_error_line(code, err, "no scan on /scan could be used", "s old (stale_timeout 0.5 s)")
     assert "skipped: more than" not in err
+
+
+def test_a_folder_without_metadata_yaml_names_it_and_its_data_file_replays(tmp_path, capsys):
+    """Only the .mcap was copied off the vehicle (into a folder of its own): the error names the
+    missing metadata.yaml and the data file, which replays as it is."""
+    good = _bag(tmp_path, "good", fmt="mcap", duration=1.0)
+    folder = tmp_path / "copied"
+    folder.mkdir()
+    data = next(good.glob("*.mcap"))
+    shutil.copy(data, folder / data.name)
+    code, _, err = _cli(capsys, folder, "--out", tmp_path / "out")
+    _one_error_line(code, err, str(folder), "metadata.yaml", str(folder / data.name))
+    code, out, _ = _cli(capsys, folder / data.name, "--out", tmp_path / "out")
+    assert code == 0 and "driving" in out

@@ -154,7 +154,14 @@ def is_ros1(path: str | Path) -> bool:
 
 def open_reader(path: str | Path):
     """rosbags' reader for the bag (ROS 1 or rosbag2); both have connections, topics, messages."""
-    return Reader1(Path(path)) if is_ros1(path) else Reader(Path(path))
+    path = Path(path)
+    if not is_ros1(path) and path.is_dir() and not (path / "metadata.yaml").exists():
+        # rosbags says "Expected metadata file '<folder>' does not exist": name the file, and what reads
+        data = sorted(f for f in path.iterdir() if f.suffix in (".mcap", ".db3"))
+        hint = f"; its data file can be read by itself: {data[0]}" if len(data) == 1 else (
+            f"; it holds {len(data)} data files, each can be read by itself" if data else ", nor a .mcap / .db3 file")
+        raise BagError(f"bag {path}: the folder has no metadata.yaml{hint}")
+    return Reader1(path) if is_ros1(path) else Reader(path)
 
 
 def ros2_type(msgtype: str) -> str:
@@ -226,7 +233,7 @@ def bag_topics(path: str | Path) -> dict[str, tuple[str, int]]:
     try:
         with open_reader(path) as reader:
             return {t: (ros2_type(info.msgtype), info.msgcount) for t, info in reader.topics.items()}
-    except FileNotFoundError:
+    except (BagError, FileNotFoundError):
         raise
     except _READ_ERRORS as exc:
         raise _unreadable(path, exc) from exc
