@@ -131,3 +131,15 @@ def test_a_folder_without_metadata_yaml_names_it_and_its_data_file_replays(tmp_p
     _one_error_line(code, err, str(folder), "metadata.yaml", str(folder / data.name))
     code, out, _ = _cli(capsys, folder / data.name, "--out", tmp_path / "out")
     assert code == 0 and "driving" in out
+
+
+# -- parameters -----------------------------------------------------------------------------------
+def test_a_foreign_log_replayed_with_the_collision_monitor_off_says_so(tmp_path, capsys):
+    """A log without the node's ~/config is replayed with the parameter defaults, where
+    safety_time is 0: the collision monitor is off. The node warns of that at startup
+    (params.safety_notes); replay must not leave it unsaid, and --set turns it on."""
+    bag = _bag(tmp_path, fmt="mcap", duration=1.0)
+    code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out")
+    assert code == 0 and "note: parameters: collision monitor is OFF (safety_time 0)" in out, out
+    code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out", "--set", "safety_time:=0.3")
+    assert code == 0 and "collision monitor is OFF" not in out, out

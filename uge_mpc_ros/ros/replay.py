@@ -34,7 +34,7 @@ from ..command_stage import command_figures
 from ..navigator import DRIVING, Navigator, NavigatorConfig, Scan
 from . import conversions as cv
 from .bag import TOPICS, BagError, bag_topics, read_messages
-from .params import default_values, goal_from_values, settings_from_values
+from .params import default_values, goal_from_values, safety_notes, settings_from_values
 
 _OWN = ("/drive", "/diagnostics", "/uge_mpc_node/config", "/tf_static", "/tf")
 _TF = ("/tf", "/tf_static")
@@ -502,6 +502,8 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
 
     first_values = values_at(schedule[0][0])
     settings = settings_from_values(first_values)
+    # what the node warns of at startup (a log without ~/config runs on the defaults: safety_time 0)
+    data.notes += [f"parameters: {n}" for n in safety_notes(first_values)]
     nav = Navigator(settings)
     current_goal = goal if goal is not None else _goal_at(first_values, data, schedule[0][0])
     nav.set_goal(current_goal)
