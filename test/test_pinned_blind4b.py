@@ -247,10 +247,11 @@ class TestNavigatorRosReplay:
 
         data = BagData(odom=[], odom_frame="odom", base_frame="base_link")
         ms = 1_000_000
+        # stamps from 50 ms: a stamp of 0 is an unset one, skipped (test/ros/test_foreign_logs.py)
         events = [(k * 50 * ms, 0, "tf", [("odom", "base_link", (1.0 + k, 2.0, 0.0), tuple(quaternion_of(yaw=yaw)),
-                                           k * 50 * ms)]) for k, yaw in enumerate((0.3, -2.0))]
+                                           (k + 1) * 50 * ms)]) for k, yaw in enumerate((0.3, -2.0))]
         _replay_tf(data, [], events, ["base_link"])
-        assert [t for t, _ in data.odom] == [0, 50 * ms]
+        assert [t for t, _ in data.odom] == [50 * ms, 100 * ms]
         assert np.allclose([p for _, p in data.odom], [[1.0, 2.0, 0.3], [2.0, 2.0, -2.0]], atol=1e-12)
 
 
