@@ -143,3 +143,23 @@ def test_a_foreign_log_replayed_with_the_collision_monitor_off_says_so(tmp_path,
     assert code == 0 and "note: parameters: collision monitor is OFF (safety_time 0)" in out, out
     code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out", "--set", "safety_time:=0.3")
     assert code == 0 and "collision monitor is OFF" not in out, out
+
+
+def test_a_foreign_log_replays_with_the_vehicles_params_file(tmp_path, capsys):
+    """``--params FILE``: the log replays with what the node takes from the vehicle's params file
+    (its collision monitor on: no monitor-off note), --set on top; a file that is not a params
+    file, or --params with --dds, is one error line and exit 2."""
+    from pathlib import Path
+
+    vehicle_file = Path(__file__).resolve().parents[2] / "config/uge_mpc.yaml"
+    bag = _bag(tmp_path, fmt="mcap", duration=1.0)
+    code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out", "--params", vehicle_file)
+    assert code == 0 and "collision monitor is OFF" not in out, out
+    code, out, _ = _cli(capsys, bag, "--out", tmp_path / "out", "--params", vehicle_file, "--set", "safety_time:=0.0")
+    assert code == 0 and "note: parameters: collision monitor is OFF (safety_time 0)" in out, out
+    not_params = tmp_path / "not_params.yaml"
+    not_params.write_text("safety_time: 0.3\n")
+    code, _, err = _cli(capsys, bag, "--out", tmp_path / "out", "--params", not_params)
+    _one_error_line(code, err, "not_params.yaml", "ros__parameters")
+    code, _, err = _cli(capsys, bag, "--dds", "--params", vehicle_file)
+    _one_error_line(code, err, "--params", "--dds")

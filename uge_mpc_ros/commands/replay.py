@@ -24,6 +24,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--base-frame", default=None,
                    help="vehicle frame (default: the odometry's child frame, else base_link or base_footprint)")
     p.add_argument("--method", choices=METHODS, default=None, help="controller (default: the recorded one)")
+    p.add_argument("--params", type=Path, default=None, metavar="FILE",
+                   help="offline: the node's parameters from this ROS params file (what --ros-args --params-file "
+                        "gives it, e.g. config/uge_mpc.yaml) in place of the recorded ones or the defaults; "
+                        "--set on top")
     p.add_argument("--set", action="append", default=[], metavar="NAME:=VALUE",
                    help="override a recorded controller parameter (repeatable)")
     p.add_argument("--goal", type=float, nargs=2, default=None, metavar=("X", "Y"), help="replace the recorded goal")
@@ -46,14 +50,21 @@ def run(args: argparse.Namespace) -> int:
     _threads.apply(args)
     if not args.bag.exists():
         raise ValueError(f"bag {args.bag} not found")
+    if args.dds and args.params is not None:
+        raise ValueError("--params is for the offline replay; with --dds give the file to the controller node "
+                         "(--ros-args --params-file FILE)")
     return play(args) if args.dds else offline(args)
 
 
 def offline(args: argparse.Namespace) -> int:
+    from ..params_file import load_node_params
     from ..ros.params import parse_assignment
     from ..ros.replay import Inputs, draw_replay, replay_bag
 
-    overrides = dict(parse_assignment(a) for a in args.set)
+    # A log recorded without the node (someone else's) replays on the defaults unless told:
+    # --params gives it the vehicle's file, as the node would have had.
+    overrides = load_node_params(args.params) if args.params is not None else {}
+    overrides.update(parse_assignment(a) for a in args.set)
     goal = None if args.goal is None else np.asarray(args.goal, float)
     if goal is not None and not np.isfinite(goal).all():
         raise ValueError(f"--goal {args.goal[0]} {args.goal[1]}: must be finite")
