@@ -91,6 +91,13 @@
       # monitor's stops (58 -> 42 / 29 in 12 runs) and the arrivals (11/12 -> 8/12); the monitor
       # stays the braking check (docs/algorithms-notes.md, "Braking clearance in the planner").
       lambda_brake: 0.0
+      # The collision monitor's own rule in the plan (cost.MonitorTerm): a sample whose first
+      # command the monitor would brake costs 1000 once, so the plan picks a command the monitor
+      # passes. UGE-MPC, this file, ROS-free with the demo's timing: training worlds (36 runs)
+      # monitor stops 168 -> 10, arrivals 28 -> 30; generated test worlds (40 runs) stops
+      # 208 -> 4, arrivals 37 -> 38, median arrival 9.45 -> 8.85 s; ~1 ms per cycle
+      # (docs/algorithms-notes.md, "The collision monitor's rule in the planner").
+      lambda_monitor: 1000.0
     goal_radius: 0.25
     local_map:
       size: 20.0             # m, robot-centred window (the LiDAR sees 10 m)
