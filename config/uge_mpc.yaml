@@ -92,12 +92,13 @@
       # stays the braking check (docs/algorithms-notes.md, "Braking clearance in the planner").
       lambda_brake: 0.0
       # The collision monitor's own rule in the plan (cost.MonitorTerm): a sample whose first
-      # command the monitor would brake costs 1000 once, so the plan picks a command the monitor
-      # passes. UGE-MPC, this file, ROS-free with the demo's timing: training worlds (36 runs)
-      # monitor stops 168 -> 10, arrivals 28 -> 30; generated test worlds (40 runs) stops
-      # 208 -> 4, arrivals 37 -> 38, median arrival 9.45 -> 8.85 s; ~1 ms per cycle
-      # (docs/algorithms-notes.md, "The collision monitor's rule in the planner").
+      # command the monitor would brake, or whose stopping path passes within monitor_margin of
+      # a mapped obstacle, costs 1000 once, so the plan picks a command the monitor passes with
+      # room to spare. Without the margin a plan at the monitor's very edge met a wall once (the
+      # servo's lag; log-MPPI, gen_mpc_1016); figures in docs/algorithms-notes.md, "The collision
+      # monitor's rule in the planner", and docs/results.md, first section. ~1 ms per cycle.
       lambda_monitor: 1000.0
+      monitor_margin: 0.2    # m
     goal_radius: 0.25
     local_map:
       size: 20.0             # m, robot-centred window (the LiDAR sees 10 m)

@@ -141,3 +141,38 @@ def test_a_controller_handed_to_the_simulator_gets_the_rule_too() -> None:
     nav = _navigator_around(controller, SimConfig(safety_time=SAFETY))
     assert nav.controller is controller and controller.stopping_rule is nav.stage.rule
     assert _navigator_around(make_controller("mppi", VEHICLE, CostConfig()), SimConfig()).controller.stopping_rule is None
+
+
+def test_footprint_clearance_is_the_distance_from_the_covering_circles_to_the_wall() -> None:
+    """Wall at x = 2.5: a metre closer is a metre less clearance (whole cells); facing it, the
+    clearance is the wall's distance from the front circle's front point (half a cell either way);
+    off the grid of a local map (outside free) it is infinite."""
+    costmap = wall_at(2.5)
+    fp = costmap.footprint
+    here, closer = costmap.footprint_clearance(np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]))
+    assert here - closer == pytest.approx(1.0, abs=1e-9)
+    assert here == pytest.approx(2.5 - (max(fp.offsets) + fp.radius), abs=0.05)
+    assert costmap.footprint_clearance(np.array([0.0, 30.0, 0.0])) == np.inf
+
+
+def test_the_margin_charges_a_stop_that_ends_just_short_of_the_wall() -> None:
+    """2 m/s straight stops with the footprint's front ~1.75 m ahead; with the wall at 1.9 m the
+    stop is free (the monitor passes it) but within 0.2 m of the wall: charged with the margin,
+    not without; the monitor's own test (the stage) is unchanged."""
+    stage = CommandStage(VEHICLE, PERIOD, DT, SAFETY)
+    costmap = wall_at(1.9)
+    command = np.array([[2.0, 0.0]])
+    end = stage.rule.paths(np.zeros(3), command)[0, -1]
+    assert 0.0 < costmap.footprint_clearance(end) < 0.2
+    assert not stage.stopping_path_collides(np.zeros(3), command[0], costmap)
+    states, controls = batch_from_origin(command)
+    inputs = CostInputs(states, controls, costmap, np.array([9.0, 0.0]))
+    assert MonitorTerm(5.0, stage.rule).values(inputs)[0, 1] == 0.0
+    assert MonitorTerm(5.0, stage.rule, margin=0.2).values(inputs)[0, 1] == 5.0
+
+
+def test_monitor_margin_is_validated() -> None:
+    with pytest.raises(ValueError, match="monitor_margin"):
+        CostConfig(monitor_margin=-0.1)
+    with pytest.raises(ValueError, match="monitor_margin"):
+        CostConfig(monitor_margin=float("nan"))

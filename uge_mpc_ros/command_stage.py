@@ -71,9 +71,14 @@ class StoppingRule:
         controls = np.stack([speeds, np.repeat(commands[:, 1:], speeds.shape[1], axis=1)], axis=-1)
         return BicycleModel(self.vehicle, self.dt).rollout(np.asarray(pose, float), controls)[:, 1:]
 
-    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap) -> np.ndarray:
-        """(B,) bool: the stopping path of each command meets a mapped obstacle."""
-        return costmap.collides(self.paths(pose, commands)).any(axis=1)
+    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap, margin: float = 0.0) -> np.ndarray:
+        """(B,) bool: the stopping path of each command meets a mapped obstacle (the monitor's
+        test), or with ``margin`` > 0 comes closer to one than ``margin`` metres."""
+        paths = self.paths(pose, commands)
+        hits = costmap.collides(paths)
+        if margin > 0.0:
+            hits |= costmap.footprint_clearance(paths) < margin
+        return hits.any(axis=1)
 
 
 @dataclass(frozen=True)

@@ -60,6 +60,12 @@ class CostConfig:
         "cost added once to a sample whose first control the collision monitor would brake (its stopping path, "
         "held safety_time and braked at max_decel, meets a mapped obstacle), so plans choose commands the monitor "
         "passes instead of emergency stops (0: off, the paper's; nothing without safety_time)", range=(0.0, 1e9)))
+    # The monitor's stopping path holds the commanded steering; a truck's servo lags it, and a plan
+    # that only just passes the monitor's test then met the wall (log-MPPI, gen_mpc_1016: 0.16 m off
+    # the approved path at 4 m/s): the term keeps this much more clearance than the monitor asks.
+    monitor_margin: float = field(default=0.2, metadata=param(
+        "clearance (m) the lambda_monitor term asks of a first control's stopping path beyond the monitor's own "
+        "test (which asks none): the monitor does not model the steering servo's lag", unit="m", range=(0.0, 5.0)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
@@ -73,6 +79,8 @@ class CostConfig:
             value = getattr(self, name)
             if not (value >= 0 and math.isfinite(value)):
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
+        if not (0.0 <= self.monitor_margin <= 5.0):
+            raise ValueError(f"CostConfig.monitor_margin={self.monitor_margin!r} must be in [0, 5] m")
         if not (self.goal_radius > 0 and math.isfinite(self.goal_radius)):
             raise ValueError(f"CostConfig.goal_radius={self.goal_radius!r} must be > 0")
         if self.goal_distance not in GOAL_DISTANCES:
@@ -206,8 +214,9 @@ class BrakingTerm:
 class StoppingCheck(Protocol):
     """The collision monitor's test (command_stage.StoppingRule)."""
 
-    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap) -> np.ndarray:
-        """(B,) bool: the stopping path of each of ``commands`` (B, 2) from ``pose`` meets an obstacle."""
+    def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap, margin: float = 0.0) -> np.ndarray:
+        """(B,) bool: the stopping path of each of ``commands`` (B, 2) from ``pose`` meets an
+        obstacle, or passes closer to one than ``margin`` metres."""
         ...
 
 
@@ -222,6 +231,7 @@ class MonitorTerm:
 
     weight: float
     rule: StoppingCheck | None = None
+    margin: float = 0.0  # m of clearance kept beyond the monitor's own test (CostConfig.monitor_margin)
     name: str = "monitor"
 
     def values(self, inputs: CostInputs) -> np.ndarray:
@@ -230,9 +240,10 @@ class MonitorTerm:
             return out
         starts, first = inputs.states[:, 0], inputs.controls[:, 0]
         if (starts == starts[0]).all():  # a batch rolled out from one state: one batched test
-            hits = self.rule.collides(starts[0], first, inputs.costmap)
+            hits = self.rule.collides(starts[0], first, inputs.costmap, self.margin)
         else:
-            hits = np.array([self.rule.collides(s, u[None], inputs.costmap)[0] for s, u in zip(starts, first)])
+            hits = np.array([self.rule.collides(s, u[None], inputs.costmap, self.margin)[0]
+                             for s, u in zip(starts, first)])
         out[:, 1] = self.weight * hits
         return out
 
@@ -249,7 +260,7 @@ def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
             GoalDistanceTerm(config.lambda_dist, config.goal_distance),
             SmoothnessTerm(config.lambda_u, control_scale),
             BrakingTerm(config.lambda_brake, braking_decel),
-            MonitorTerm(config.lambda_monitor, stopping))
+            MonitorTerm(config.lambda_monitor, stopping, config.monitor_margin))
 
 
 # -- the trajectory-level rules ----------------------------------------------------------------

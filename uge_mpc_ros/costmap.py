@@ -174,6 +174,19 @@ class Costmap:
         row, col = self.cell_of(cx, cy)
         return self._padded[row, col].max(axis=-1)
 
+    def footprint_clearance(self, states: np.ndarray) -> np.ndarray:
+        """Metres (...,) from the footprint's covering circles at states (..., 3) to the nearest
+        occupied cell: +inf off the grid where outside is free, -inf where it is lethal."""
+        states = np.asarray(states, dtype=float)
+        cx, cy = self.footprint.centres(states)
+        row, col = self.cell_of(cx, cy)
+        row, col = row - 1, col - 1  # cell_of indexes the padded field
+        inside = (row >= 0) & (row < self.height) & (col >= 0) & (col < self.width)
+        off_grid = -np.inf if self.outside_cost >= 1.0 else np.inf
+        dist = np.full(row.shape, off_grid)
+        dist[inside] = self.distance[row[inside], col[inside]]
+        return dist.min(axis=-1) - self.footprint.radius
+
     def collides(self, states: np.ndarray) -> np.ndarray:
         """Footprint collision test for states (..., 3) -> bool (...)."""
         return self.footprint_cost(states) >= 1.0
