@@ -27,6 +27,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind5a|blind5b ...  # the fifth round (session 9)
     .venv/bin/python tools/mutation_blind.py --list blind6 ...   # the sixth round (session 10)
     .venv/bin/python tools/mutation_blind.py --list blind7 ...   # the seventh round (session 11)
+    .venv/bin/python tools/mutation_blind.py --list blind8 ...   # the eighth round (session 12)
 """
 
 from __future__ import annotations
@@ -63,7 +64,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the sixth round (session 10): core and navigator path, the scope of issue 15's "done when"
          "blind6": ("mutants_blind6", "mutation_blind6.json"),
          # the seventh round (session 11): core and navigator path, written blind by a helper
-         "blind7": ("mutants_blind7", "mutation_blind7.json")}
+         "blind7": ("mutants_blind7", "mutation_blind7.json"),
+         # the eighth round (session 12): core and navigator path, written blind by a helper
+         "blind8": ("mutants_blind8", "mutation_blind8.json")}
 LIST_NAME = "blind"
 
 
