@@ -13,7 +13,9 @@ mutants_blind6.py and mutants_blind7.py, to avoid repeating them (no line they m
 here: their old texts were located in the current files and those lines skipped). Each entry is
 (id, file, exact old text, new text, rationale); the old text occurs exactly once in its file
 (tools/mutation_blind.py refuses the mutant otherwise). 18 in the numerical core, 12 in the
-navigator path. Nothing is marked equivalent in advance; candidates judged equivalent (or dead,
+navigator path. (A first commit of this file mutated cost_to_go's start-unreached test, a line
+mutants_blind4a.py already mutates; it was replaced by b8_cost_min_goal_distance_uncounted in
+the next commit, still before anything under test/ was opened.) Nothing is marked equivalent in advance; candidates judged equivalent (or dead,
 or breaking everything at the defaults) while writing are listed below and were left out.
 
     .venv/bin/python tools/mutation_blind.py --list blind8 --check
@@ -123,11 +125,11 @@ MUTANTS: list[Mutant] = [
            "hit = finite & (ranges >= range_min) & (ranges <= range_max)",
            "with range_min 0 a beam reading 0 (a driver's invalid value) is a return at the sensor "
            "and marks the LiDAR's own cell (ScanStats: 'zero' is invalid; a dropped floor)"),
-    Mutant("b8_ctg_start_test_last_state", "uge_mpc_ros/cost_to_go.py",
-           "if r0.size and not self.reached[r0.flat[0], c0.flat[0]]:",
-           "if r0.size and not self.reached[r0.flat[-1], c0.flat[-1]]:",
-           "the 'start unreached' fallback tests the last state looked up instead of the first (the "
-           "trajectory start): the wrong end of the array"),
+    Mutant("b8_cost_min_goal_distance_uncounted", "uge_mpc_ros/cost.py",
+           "min_dist = np.where(rules.counted, inputs.straight, np.inf).min(axis=1)",
+           "min_dist = inputs.straight.min(axis=1)",
+           "CostResult.min_goal_distance is taken over every state instead of the counted ones "
+           "(its comment: 'over the counted states'): states after the goal stop count (a dropped mask)"),
     Mutant("b8_trajopt_nominal_ignored", "uge_mpc_ros/trajopt.py",
            "controller.reset(nominal)",
            "controller.reset()",
