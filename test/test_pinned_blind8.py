@@ -116,7 +116,9 @@ class TestNavFloodCapAtExactlyTheCap:
 
 
 class TestNavFrameIsNotBelowItself:
-    """b8_frames_is_below_itself: TransformTree.is_below: "a frame is not below itself"."""
+    """b8_frames_is_below_itself: TransformTree.is_below: "a frame is not below itself". (Its
+    callers in ros/ rule the self case out before calling, so there the mutant changes nothing:
+    this pins the method's documented contract.)"""
 
     def test_is_below(self):
         tree = TransformTree()
