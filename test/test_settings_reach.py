@@ -20,6 +20,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
+from uge_mpc_ros.command_stage import CommandStage
 from uge_mpc_ros.controllers import REGISTRY, Controller, Plan, make_controller
 from uge_mpc_ros.cost import CostConfig
 from uge_mpc_ros.costmap import Costmap
@@ -50,12 +51,16 @@ def _costmap(name: str) -> Costmap:
     return Costmap.from_shapes((-4.0, -4.0, 6.0, 4.0), np.array([SCENES[name][0]]), [], VEHICLE, resolution=0.1)
 
 
-def scene(method: str, settings: dict, cost: CostConfig = CostConfig(), goal: str = "behind", steps: int = 1
-          ) -> tuple[Controller, Plan]:
+def scene(method: str, settings: dict, cost: CostConfig = CostConfig(), goal: str = "behind", steps: int = 1,
+          monitor_time: float = 0.0) -> tuple[Controller, Plan]:
     """The controller of ``method`` with BASE + ``settings`` after ``steps`` MPC steps (1: one
-    ``optimise``) from a warm start of 1 m/s straight on, at the origin of the scenario."""
+    ``optimise``) from a warm start of 1 m/s straight on, at the origin of the scenario; with
+    ``monitor_time`` > 0 it holds a collision monitor's stopping rule of that reaction time (as
+    the navigator hands it over)."""
     values = {**BASE[method], **settings}
     controller = make_controller(method, VEHICLE, cost, **values)
+    if monitor_time > 0:
+        controller.stopping_rule = CommandStage(VEHICLE, 0.1, controller.config.dt, monitor_time).rule
     controller.reset(np.tile([1.0, 0.0], (values["horizon"], 1)))
     plan = None
     costmap, target = _costmap(goal), np.array(SCENES[goal][1])
@@ -93,6 +98,8 @@ class Change:
     steps: int = 1
     why: str = ""
     needs: str = ""  # a precondition on the base run (PRECONDITIONS), so the branch is really taken
+    cost_context: dict = field(default_factory=dict)  # other cost settings the term needs, in both runs
+    monitor_time: float = 0.0  # the collision monitor's reaction time handed to the controller (0: none)
 
 
 # Keys: a field name (every method that has it) or "<method>.<field>" (that method only, first).
@@ -162,6 +169,10 @@ COST_CHANGES: dict[str, Change] = {
                          why="only a colliding sample pays it: its weight must not round to 0"),
     "goal_radius": Change((0.8,), goal="near", why="a sample must come within the larger radius"),
     "goal_distance": Change(("geodesic",)),
+    # the monitor's rule reaches far (3 s of reaction at the scene's 1 m/s) so that some first controls fail it
+    "lambda_monitor": Change((1e4,), monitor_time=3.0, why="needs a stopping rule (the navigator's stage)"),
+    "monitor_margin": Change((1.0,), monitor_time=3.0, cost_context={"lambda_monitor": 1e4},
+                             why="read only by the lambda_monitor term"),
 }
 
 
@@ -209,10 +220,12 @@ def _observed(method: str, settings: dict, change: Change):
 def test_every_cost_setting_reaches_the_plan(method: str, name: str) -> None:
     change = COST_CHANGES[name]
     context = {"temperature": SOFT, **change.context}  # every sample's cost weighs in the plan
-    _, base = scene(method, context, goal=change.goal)
+    _, base = scene(method, context, CostConfig(**change.cost_context), goal=change.goal,
+                    monitor_time=change.monitor_time)
     for value in change.values:
-        assert getattr(CostConfig(), name) != value
-        controller, plan = scene(method, context, CostConfig(**{name: value}), goal=change.goal)
+        assert getattr(CostConfig(**change.cost_context), name) != value
+        controller, plan = scene(method, context, CostConfig(**{**change.cost_context, name: value}),
+                                 goal=change.goal, monitor_time=change.monitor_time)
         assert getattr(controller.cost_config, name) == value
         assert _differs(base.controls, plan.controls), f"{method}: cost {name}={value!r} changed nothing"
 

@@ -162,37 +162,10 @@ def launches(method: str, budget: int, threads: int, steps: int) -> list[str]:
 def kernel_times(method: str, budget: int, steps: int, repeat: int = 15) -> list[str]:
     """CPU time of the pairwise and pipeline kernels alone, 1 thread, on a step's own inputs."""
     from uge_mpc_ros import kernels
-    from uge_mpc_ros.bench.latency import scene
-    from uge_mpc_ros.bench.settings import method_settings
-    from uge_mpc_ros.controllers import make_controller
-    from uge_mpc_ros.cost import CostConfig
-    from uge_mpc_ros.dynamics import VehicleConfig
 
     kernels.set_threads(1)
-    world, scenes = scene("mpc_1")
-    controller = make_controller(method, VehicleConfig(), CostConfig(),
-                                 **{**method_settings(method, budget, 0), "horizon": 80})
-    captured: dict[str, list[tuple]] = {"pairwise": [], "pipeline": []}
-    real = {"pairwise": kernels.pairwise_log_bc, "pipeline": kernels.sample_pipeline}
-
-    def capture(name):
-        def wrapper(*args, **kwargs):
-            captured[name].append((args, kwargs))
-            return real[name](*args, **kwargs)
-        return wrapper
-
-    for pose, costmap in scenes:
-        controller.reset()
-        for _ in range(3):
-            controller.step(pose, costmap, world.goals[0])
-        kernels.pairwise_log_bc, kernels.sample_pipeline = capture("pairwise"), capture("pipeline")
-        try:
-            for _ in range(steps):
-                controller.step(pose, costmap, world.goals[0])
-        finally:
-            kernels.pairwise_log_bc, kernels.sample_pipeline = real["pairwise"], real["pipeline"]
+    captured, real, calls_per_step = _captured_calls(method, budget, steps)
     lines = [f"{method} budget {budget}, 1 thread, CPU time per call (median of {repeat}), summed over a step:"]
-    calls_per_step = {name: len(calls) / (steps * len(scenes)) for name, calls in captured.items()}
     for name, calls in captured.items():
         per_call, units = [], 0
         for args, kwargs in calls:
