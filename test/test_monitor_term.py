@@ -176,3 +176,29 @@ def test_monitor_margin_is_validated() -> None:
         CostConfig(monitor_margin=-0.1)
     with pytest.raises(ValueError, match="monitor_margin"):
         CostConfig(monitor_margin=float("nan"))
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+@pytest.mark.parametrize("outside_cost", [0.0, 1.0])
+def test_near_is_a_collision_or_a_clearance_below_the_margin(outside_cost: float, compiled: bool, monkeypatch) -> None:
+    """Costmap.near (the term's one-pass test) against its definition, collides | clearance <
+    margin, on seeded random states that reach off the grid; and at a hand-set distance: the
+    truck facing a wall 0.30 m beyond its front circle is near at a margin of 0.35 m, not at 0.25.
+    With and without the compiled kernels."""
+    from uge_mpc_ros import kernels
+
+    if not compiled:
+        monkeypatch.setattr(kernels, "HAVE_NUMBA", False)
+    rng = np.random.default_rng(7)
+    occupied = rng.random((60, 50)) < 0.02
+    costmap = Costmap(occupied, 0.1, (-2.5, -3.0), CircleFootprint.covering(VEHICLE), outside_cost=outside_cost)
+    states = np.stack([rng.uniform(-4, 4, 4000), rng.uniform(-5, 5, 4000), rng.uniform(-4, 4, 4000)], 1)
+    for margin in (0.0, 0.1, 0.3):
+        expected = costmap.collides(states) | (costmap.footprint_clearance(states) < margin)
+        np.testing.assert_array_equal(costmap.near(states, margin), expected)
+    wall = wall_at(1.5)
+    fp = wall.footprint
+    pose = np.array([1.5 - 0.30 - (max(fp.offsets) + fp.radius), 0.0, 0.0])
+    clearance = float(wall.footprint_clearance(pose))
+    assert clearance == pytest.approx(0.30, abs=0.05)
+    assert wall.near(pose[None], clearance + 0.05)[0] and not wall.near(pose[None], clearance - 0.05)[0]

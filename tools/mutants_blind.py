@@ -69,7 +69,9 @@ MUTANTS: list[Mutant] = [
            "speed_max=speed, yaw_rate_max=speed * math.tan(v.max_steer) / v.wheelbase)",
            "speed_max=speed, yaw_rate_max=speed * math.tan(v.max_steer) * v.wheelbase)",
            "yaw-rate limit of the jump detector multiplied by the wheelbase instead of divided"),
-    Mutant("nav_clearance_padding", "uge_mpc_ros/navigator.py",
+    # (session 13: navigator.clearance became a wrapper of Costmap.footprint_clearance, so the
+    # mutated line is now that method's; the mutant is otherwise as written)
+    Mutant("nav_clearance_padding", "uge_mpc_ros/costmap.py",
            "row, col = row - 1, col - 1  # cell_of indexes the padded field",
            "row, col = row, col  # cell_of indexes the padded field",
            "clearance indexes the unpadded distance field with padded indices (off by one cell)"),

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -57,6 +58,10 @@ class StoppingRule:
     decel: float  # m/s^2; inf: the ideal actuator stops at once
     dt: float
 
+    @cached_property
+    def model(self) -> BicycleModel:
+        return BicycleModel(self.vehicle, self.dt)
+
     def paths(self, pose: np.ndarray, commands: np.ndarray) -> np.ndarray:
         """(B, N, 3) stopping paths of ``commands`` (B, 2) from ``pose``; a slower command's path
         ends in its stop repeated (as long as the fastest one's)."""
@@ -69,16 +74,12 @@ class StoppingRule:
             np.abs(speed)[:, None] - self.decel * self.dt * np.arange(1, braking + 1)[None, :], 0.0)
         speeds = np.concatenate([np.repeat(speed[:, None], reaction, axis=1), braked], axis=1)
         controls = np.stack([speeds, np.repeat(commands[:, 1:], speeds.shape[1], axis=1)], axis=-1)
-        return BicycleModel(self.vehicle, self.dt).rollout(np.asarray(pose, float), controls)[:, 1:]
+        return self.model.rollout(np.asarray(pose, float), controls)[:, 1:]
 
     def collides(self, pose: np.ndarray, commands: np.ndarray, costmap: Costmap, margin: float = 0.0) -> np.ndarray:
         """(B,) bool: the stopping path of each command meets a mapped obstacle (the monitor's
         test), or with ``margin`` > 0 comes closer to one than ``margin`` metres."""
-        paths = self.paths(pose, commands)
-        hits = costmap.collides(paths)
-        if margin > 0.0:
-            hits |= costmap.footprint_clearance(paths) < margin
-        return hits.any(axis=1)
+        return costmap.near(self.paths(pose, commands), margin).any(axis=1)
 
 
 @dataclass(frozen=True)

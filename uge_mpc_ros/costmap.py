@@ -101,6 +101,7 @@ class Costmap:
         self.distance = self._distance_field(occupied)
         self._padded = self._padded_circle_cost()
         self._offsets = np.asarray(footprint.offsets, dtype=float)
+        self._near_fields: dict[float, np.ndarray] = {}  # margin -> padded 0/1 field (near)
         # (goal key, cost_to_go.GoalField): the geodesic field, computed once per costmap and goal.
         self.cost_to_go_cache: tuple | None = None
 
@@ -160,19 +161,38 @@ class Costmap:
 
     def footprint_cost(self, states: np.ndarray) -> np.ndarray:
         """C_obs in [0, 1] of the footprint at states (..., 3); 1.0 means collision."""
-        if kernels.HAVE_NUMBA:
-            flat = np.ascontiguousarray(states, dtype=float).reshape(-1, 3)
-            out = np.empty(flat.shape[0])
-            kernels.footprint_cost_flat(flat, self._padded, self.origin[0], self.origin[1],
-                                        self.resolution, self._offsets, out)
-            return out.reshape(states.shape[:-1])
-        return self.footprint_cost_numpy(states)
+        return self._footprint_max(self._padded, states)
 
     def footprint_cost_numpy(self, states: np.ndarray) -> np.ndarray:
         """The vectorised numpy reference of footprint_cost."""
         cx, cy = self.footprint.centres(states)
         row, col = self.cell_of(cx, cy)
         return self._padded[row, col].max(axis=-1)
+
+    def _footprint_max(self, padded: np.ndarray, states: np.ndarray) -> np.ndarray:
+        """max over the footprint's circles of a padded per-cell field at states (..., 3)."""
+        states = np.asarray(states, dtype=float)
+        if kernels.HAVE_NUMBA:
+            flat = np.ascontiguousarray(states).reshape(-1, 3)
+            out = np.empty(flat.shape[0])
+            kernels.footprint_cost_flat(flat, padded, self.origin[0], self.origin[1],
+                                        self.resolution, self._offsets, out)
+            return out.reshape(states.shape[:-1])
+        cx, cy = self.footprint.centres(states)
+        row, col = self.cell_of(cx, cy)
+        return padded[row, col].max(axis=-1)
+
+    def near(self, states: np.ndarray, margin: float) -> np.ndarray:
+        """bool (...): the footprint at states (..., 3) collides, or comes closer than ``margin``
+        metres to an occupied cell (``footprint_clearance < margin``), in one compiled pass over a
+        per-margin field built once per costmap (the monitor term asks this of every sample)."""
+        if not margin > 0.0:
+            return self.collides(states)
+        field = self._near_fields.get(margin)
+        if field is None:
+            close = np.pad(self.distance - self.footprint.radius < margin, 1, constant_values=False)
+            field = self._near_fields[margin] = ((self._padded >= 1.0) | close).astype(float)
+        return self._footprint_max(field, states) >= 1.0
 
     def footprint_clearance(self, states: np.ndarray) -> np.ndarray:
         """Metres (...,) from the footprint's covering circles at states (..., 3) to the nearest

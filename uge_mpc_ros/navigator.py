@@ -591,14 +591,9 @@ class Navigator:
 
 
 def clearance(costmap: Costmap, pose: np.ndarray) -> float:
-    """Metres from the footprint's covering circles to the nearest occupied cell (inf: none)."""
-    cx, cy = costmap.footprint.centres(np.asarray(pose, float)[None])
-    row, col = costmap.cell_of(cx[0], cy[0])
-    row, col = row - 1, col - 1  # cell_of indexes the padded field
-    inside = (row >= 0) & (row < costmap.height) & (col >= 0) & (col < costmap.width)
-    if not inside.any():
-        return math.inf
-    return float(costmap.distance[row[inside], col[inside]].min() - costmap.footprint.radius)
+    """Metres from the footprint's covering circles to the nearest occupied cell (inf: none; the
+    rolling map's outside is free), for diagnostics: ``Costmap.footprint_clearance`` of one pose."""
+    return float(costmap.footprint_clearance(np.asarray(pose, float)))
 
 
 def _fields(config) -> dict:
