@@ -253,6 +253,16 @@ def _held(cfg: RecoveryConfig) -> tuple:
     return None if action is None else action.kind
 
 
+def _steered(cfg: RecoveryConfig) -> float:
+    """The steering of a hold's escape on an empty map when the rank prefers the most turned-left
+    end (reversing on right lock turns the nose left): 0 backing straight, -max_steer steered."""
+    empty = RollingCostmap(LocalMapConfig(size=8.0), VehicleConfig())
+    empty.update(np.zeros(3), np.full(8, np.inf), -math.pi, math.pi / 4, 0.15, 5.0, 0.25)
+    action = Recovery().held(int(2 * NS), 1.5, "held", cfg, VehicleConfig(), 0.05, np.zeros(3), empty.costmap(),
+                             rank=lambda ends: -ends[:, 2])
+    return round(float(action.command[1]), 9)
+
+
 REVERSING = {"reverse": True}
 RECOVERY: dict[str, Reach] = {
     # with reverse allowed: wait 1 s (11 cycles incl. t = 0... 1.0 excl.), reverse 1 s at 0.3 m/s, twice, then stuck
@@ -262,6 +272,8 @@ RECOVERY: dict[str, Reach] = {
     "attempts": Reach(1, _recovery, context=REVERSING),
     "reverse": Reach(True, _recovery),
     "on_hold": Reach(False, _held, lambda c: "reverse" if c.on_hold else None, context=REVERSING),
+    "steer": Reach(True, _steered, lambda c: round(-VehicleConfig().max_steer, 9) if c.steer else 0.0,
+                   context=REVERSING),
 }
 
 
@@ -483,6 +495,7 @@ NAVIGATOR: dict[str, Reach | CannotAlone] = {
     "recovery_attempts": Reach(4, _nav_recovery),
     "recovery_reverse": Reach(True, _nav_recovery),
     "recovery_on_hold": Reach(False, _nav_recovery),
+    "recovery_steer": Reach(True, _nav_recovery),
     "progress": Reach(ProgressConfig(time_allowance=3.0), _nav_progress),
 }
 

@@ -312,3 +312,65 @@ def test_navigator_reports_the_fallback_and_drives_safely():
     for c in cycles([1.0, 4.0]):
         assert c.status == DRIVING and not any("cost-to-go" in f for f in c.faults)
     assert replace(settings, cost=CostConfig()).cost.goal_distance == "euclidean"
+
+
+# -- cost.geodesic_clearance: gaps a truck cannot turn into are closed to the search --------------
+def _gap_wall(gap: float) -> Costmap:
+    """10 x 6 m window (outside free), the truck's covering circles (radius 0.283 m); a 0.2 m
+    wall along y = 3 from x = 2.5 to the window's east edge with a ``gap`` m opening centred on
+    x = 5 (the way round is its west end, 2.5 m from the window's west edge)."""
+    occ = np.zeros((60, 100), bool)
+    xs = (np.arange(100) + 0.5) * RES
+    occ[29:31, :] = (np.abs(xs - 5.0) > gap / 2) & (xs > 2.5)
+    return grid(occ, CircleFootprint.covering(VehicleConfig()))
+
+
+def test_a_gap_narrower_than_twice_radius_plus_clearance_is_closed_to_the_search():
+    """A 1.2 m opening: open to the footprint circle (2 x 0.283 < 1.2), so the field through it
+    is about the 2 m straight line; at clearance 0.4 m (2 x 0.683 > 1.2) it is closed and the
+    way round the wall's west end (x = 2.5 less the 0.683 m kept: >= 2 hypot(3.18, 1) ~ 6.7 m)
+    is the field; at 0.2 m (2 x 0.483 < 1.2) it stays open."""
+    cm = _gap_wall(1.2)
+    goal, start = np.array([5.0, 4.0]), (5.0, 2.0)
+    assert at(ctg.compute(cm, goal), *start) == pytest.approx(2.0, abs=0.1)
+    assert at(ctg.compute(cm, goal, 0.2), *start) == pytest.approx(2.0, abs=0.1)
+    closed = ctg.compute(cm, goal, 0.4)
+    assert at(closed, *start) >= 2 * math.hypot(5.0 - 2.5 + 0.683, 1.0) - 0.1 and closed.fallback == ""
+    # the walls of the search, not of collisions: the costmap's collision test is unchanged
+    assert not cm.collides(np.array([[5.0, 3.0, math.pi / 2]]))[0]
+
+
+def test_a_goal_within_the_clearance_of_a_wall_stays_reachable():
+    """The goal 0.35 m from the wall (inside radius + clearance 0.683 m): the field is seeded
+    there and is the path length (about the straight line), not the straight-line fallback."""
+    cm = _gap_wall(0.0)  # a closed wall
+    goal = np.array([2.0, 3.45])  # 0.35 m above the wall's top face
+    field = ctg.compute(cm, goal, 0.4)
+    assert field.status == ctg.OK
+    value = at(field, 2.0, 5.5)
+    assert field.fallback == "" and value == pytest.approx(2.05, abs=0.15)
+
+
+def test_the_cache_keeps_one_field_per_clearance():
+    cm = _gap_wall(1.2)
+    goal = np.array([5.0, 4.0])
+    open_field = ctg.goal_field(cm, goal)
+    closed = ctg.goal_field(cm, goal, 0.4)
+    assert closed is not open_field and at(closed, 5.0, 2.0) > at(open_field, 5.0, 2.0) + 5.0
+    assert ctg.goal_field(cm, goal, 0.4) is closed
+
+
+def test_geodesic_clearance_reaches_the_goal_term_and_is_validated():
+    """The cost of a state in front of a closed gap counts the way round (the term reads the
+    option); out-of-range values are refused with the field's name."""
+    cm = _gap_wall(1.2)
+    goal = np.array([5.0, 4.0])
+    states = np.array([[[5.0, 2.0, math.pi / 2]] * 2])
+    controls = np.zeros((1, 1, 2))
+    cost = {c: trajectory_cost(states, controls, cm, goal, CostConfig(goal_distance="geodesic", lambda_obs=0.0,
+                                                                     geodesic_clearance=c), np.ones(2)).total[0]
+            for c in (0.0, 0.4)}
+    assert cost[0.4] > cost[0.0] + 5.0
+    for bad in (-0.1, 2.5, float("nan")):
+        with pytest.raises(ValueError, match="geodesic_clearance"):
+            CostConfig(geodesic_clearance=bad)

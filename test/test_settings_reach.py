@@ -173,6 +173,8 @@ COST_CHANGES: dict[str, Change] = {
     "lambda_monitor": Change((1e4,), monitor_time=3.0, why="needs a stopping rule (the navigator's stage)"),
     "monitor_margin": Change((1.0,), monitor_time=3.0, cost_context={"lambda_monitor": 1e4},
                              why="read only by the lambda_monitor term"),
+    "geodesic_clearance": Change((1.0,), cost_context={"goal_distance": "geodesic"},
+                                 why="read only by the geodesic cost-to-go"),
 }
 
 

@@ -73,6 +73,12 @@ class CostConfig:
     goal_distance: str = field(default="euclidean", metadata=param(
         "distance to the goal in the cost: 'euclidean' (the paper's) or 'geodesic' (cost-to-go through the local "
         "costmap)", choices=GOAL_DISTANCES))  # the paper's; "geodesic": cost-to-go around obstacles
+    # The grid search knows no heading: gaps a truck fits through straight but cannot turn into
+    # look open to it (cost_to_go.py). 0: the footprint circle only (sessions 4-12).
+    geodesic_clearance: float = field(default=0.0, metadata=param(
+        "geodesic cost-to-go only: cells whose footprint circle comes closer than this (m) to an obstacle are "
+        "walls to the search (not to collisions), so gaps narrower than 2 (circle radius + this) are closed; "
+        "0: the footprint circle only", unit="m", range=(0.0, 2.0)))
 
     def __post_init__(self) -> None:
         for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "lambda_monitor", "c_collided"):
@@ -81,6 +87,8 @@ class CostConfig:
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
         if not (0.0 <= self.monitor_margin <= 5.0):
             raise ValueError(f"CostConfig.monitor_margin={self.monitor_margin!r} must be in [0, 5] m")
+        if not (0.0 <= self.geodesic_clearance <= 2.0):
+            raise ValueError(f"CostConfig.geodesic_clearance={self.geodesic_clearance!r} must be in [0, 2] m")
         if not (self.goal_radius > 0 and math.isfinite(self.goal_radius)):
             raise ValueError(f"CostConfig.goal_radius={self.goal_radius!r} must be > 0")
         if self.goal_distance not in GOAL_DISTANCES:
@@ -147,11 +155,13 @@ class GoalDistanceTerm:
 
     weight: float
     distance: str = "euclidean"
+    clearance: float = 0.0  # m, the geodesic search's (CostConfig.geodesic_clearance)
     name: str = "goal"
 
     def values(self, inputs: CostInputs) -> np.ndarray:
         if self.distance == "geodesic":
-            return self.weight * cost_to_go.goal_field(inputs.costmap, inputs.goal).distance(inputs.states)
+            field = cost_to_go.goal_field(inputs.costmap, inputs.goal, self.clearance)
+            return self.weight * field.distance(inputs.states)
         return self.weight * inputs.straight
 
     def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> np.ndarray:
@@ -257,7 +267,7 @@ def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
     the braking clearance (``braking_decel``: the vehicle's max_decel) and the monitor's rule
     (``stopping``: the command stage's, None when the monitor is off)."""
     return (ObstacleTerm(config.lambda_obs, config.c_collided),
-            GoalDistanceTerm(config.lambda_dist, config.goal_distance),
+            GoalDistanceTerm(config.lambda_dist, config.goal_distance, config.geodesic_clearance),
             SmoothnessTerm(config.lambda_u, control_scale),
             BrakingTerm(config.lambda_brake, braking_decel),
             MonitorTerm(config.lambda_monitor, stopping, config.monitor_margin))

@@ -6,7 +6,11 @@ than the first half of the way out. The search runs once per (costmap, goal) and
 the costmap object: the controllers evaluate thousands of states against one costmap a cycle.
 
 - Walls: the cells where one footprint circle collides (the costmap's collision field, footprint
-  cost >= 1); free and unknown cells are traversable. Moves: the 16-neighbourhood (orthogonal,
+  cost >= 1); free and unknown cells are traversable. With ``clearance`` > 0
+  (``cost.geodesic_clearance``) cells whose circle comes closer than that to an obstacle are walls
+  too, except within that reach of the goal: a gap narrower than 2 (circle radius + clearance) is
+  closed. The grid search knows no heading, so without it a gap the footprint fits through
+  straight, but that a truck cannot turn into, looks open, and the plan drives to its mouth. Moves: the 16-neighbourhood (orthogonal,
   diagonal and knight moves, each only through free cells), at most 2.7 % longer than the
   straight line in free space (8-connected: 8.2 %).
 - Seeds: the goal cell and its neighbours at their straight-line distance to the goal point; a
@@ -64,6 +68,21 @@ _MESSAGES = {
 def collision_walls(costmap: Costmap) -> np.ndarray:
     """Cells where a footprint circle centred there collides (H, W) bool."""
     return costmap._padded[1:-1, 1:-1] >= 1.0
+
+
+def search_walls(costmap: Costmap, goal: np.ndarray, clearance: float = 0.0) -> np.ndarray:
+    """The search's walls (H, W): the collision walls, and with ``clearance`` > 0 the cells whose
+    footprint circle is within ``clearance`` of an obstacle, but not those within
+    radius + clearance of the goal (a goal near a wall stays reachable)."""
+    walls = collision_walls(costmap)
+    if not clearance > 0.0:
+        return walls
+    close = costmap.distance - costmap.footprint.radius < clearance
+    height, width = walls.shape
+    xs = costmap.origin[0] + (np.arange(width) + 0.5) * costmap.resolution
+    ys = costmap.origin[1] + (np.arange(height) + 0.5) * costmap.resolution
+    near_goal = np.hypot(xs[None, :] - goal[0], ys[:, None] - goal[1]) <= costmap.footprint.radius + clearance
+    return walls | (close & ~near_goal)
 
 
 def seeds(walls: np.ndarray, resolution: float, origin: np.ndarray, goal: np.ndarray
@@ -188,10 +207,10 @@ class GoalField:
         return value
 
 
-def compute(costmap: Costmap, goal: np.ndarray) -> GoalField:
-    """The field of (costmap, goal), without the cache."""
+def compute(costmap: Costmap, goal: np.ndarray, clearance: float = 0.0) -> GoalField:
+    """The field of (costmap, goal), without the cache (``clearance``: see search_walls)."""
     goal = np.asarray(goal, dtype=float)[:2]
-    walls = collision_walls(costmap)
+    walls = search_walls(costmap, goal, clearance) if np.isfinite(goal).all() else collision_walls(costmap)
     res, origin = costmap.resolution, costmap.origin
     cells, dist, status = seeds(walls, res, origin, goal)
     height, width = walls.shape
@@ -212,12 +231,12 @@ def compute(costmap: Costmap, goal: np.ndarray) -> GoalField:
     return GoalField(goal, values, reached, status, origin, res)
 
 
-def goal_field(costmap: Costmap, goal: np.ndarray) -> GoalField:
-    """The cached field of (costmap, goal): computed on the first call for this goal."""
-    key = (float(goal[0]), float(goal[1]))
+def goal_field(costmap: Costmap, goal: np.ndarray, clearance: float = 0.0) -> GoalField:
+    """The cached field of (costmap, goal, clearance): computed on the first call for them."""
+    key = (float(goal[0]), float(goal[1]), float(clearance))
     cached = costmap.cost_to_go_cache
     if cached is None or cached[0] != key:
-        cached = costmap.cost_to_go_cache = (key, compute(costmap, goal))
+        cached = costmap.cost_to_go_cache = (key, compute(costmap, goal, clearance))
     return cached[1]
 
 

@@ -34,7 +34,7 @@ from .input_gate import STALE_ODOM, STALE_SCAN, WAITING, GateConfig, InputGate, 
 from .local_map import LocalMapConfig, RollingCostmap
 from .odometry import OdometryTracker, TrackConfig
 from .progress import ProgressChecker, ProgressConfig
-from .recovery import Recovery, RecoveryConfig
+from .recovery import Recovery, RecoveryConfig, ahead
 from .scan_fusion import ScanFusion
 from .param_meta import group, param
 
@@ -113,6 +113,12 @@ class NavigatorConfig:
     recovery_on_hold: bool = field(default=True, metadata=param(
         "also recover when, driving to the goal, the truck has crept below 0.2 m/s for recovery_after s and its "
         "plan cannot move it faster (the collision monitor refuses it, or it asks less); needs a way to reverse"))
+    # A K-turn's reverse leg instead of straight back (recovery.py): off here (the recovery as
+    # measured in sessions 8-12); measured in docs/algorithms-notes.md, "Steered recovery".
+    recovery_steer: bool = field(default=False, metadata=param(
+        "a recovery may back up on full lock (either side) when that way back is free and leaves the truck "
+        "facing the goal better than backing straight (the goal distance, by the cost's measure, one turning "
+        "radius ahead of where it ends)"))
     # Progress checker (progress.py): distance to the goal not reduced by required_distance in
     # time_allowance -> no_progress in diagnostics, sampling noise x explore_gain meanwhile.
     progress: ProgressConfig = field(default=ProgressConfig(), metadata=group("progress."))
@@ -147,7 +153,7 @@ class NavigatorConfig:
     @property
     def recovery(self) -> RecoveryConfig:
         return RecoveryConfig(self.recovery_after, self.recovery_time, self.recovery_speed, self.recovery_attempts,
-                              self.recovery_reverse, self.recovery_on_hold)
+                              self.recovery_reverse, self.recovery_on_hold, self.recovery_steer)
 
     @property
     def period(self) -> float:
@@ -444,7 +450,7 @@ class Navigator:
             self.no_solution += 1
             self._faults.append(reason)
             action = self.recovery.no_solution(now_ns, nav.recovery, self.settings.vehicle, self.settings.controller.dt,
-                                               pose, costmap)
+                                               pose, costmap, self._escape_rank(pose, costmap))
         else:
             self.recovery.solved()
             action = self._hold(now_ns, command, pose, costmap)
@@ -505,7 +511,27 @@ class Navigator:
                 return None
             held_s = (now_ns - self._still_since_ns) * 1e-9
         return self.recovery.held(now_ns, held_s, why, nav.recovery, self.settings.vehicle,
-                                  self.settings.controller.dt, pose, costmap)
+                                  self.settings.controller.dt, pose, costmap, self._escape_rank(pose, costmap))
+
+    def _escape_rank(self, pose: np.ndarray, costmap: Costmap):
+        """recovery_steer: how well a pose faces the goal, for choosing an escape's way back: the
+        goal distance (the cost's measure: geodesic when the cost uses it, or the progress
+        checker switched to it) of the point one turning radius ahead. None: the option is off."""
+        if not self.settings.navigator.recovery_steer:
+            return None
+        vehicle, goal = self.settings.vehicle, self.goal
+        reach = vehicle.wheelbase / math.tan(vehicle.max_steer)
+        geodesic = self.settings.cost.goal_distance == "geodesic" or self.progress.use_geodesic
+
+        def rank(ends: np.ndarray) -> np.ndarray:
+            points = ahead(ends, reach)
+            if not geodesic:
+                return np.hypot(points[:, 0] - goal[0], points[:, 1] - goal[1])
+            # the field judges reachability from a batch's first state: the truck's own pose
+            batch = np.concatenate([np.asarray(pose, float)[None], points])[None]
+            return cost_to_go.goal_field(costmap, goal, self.settings.cost.geodesic_clearance).distance(batch)[0, 1:]
+
+        return rank
 
     def _check_progress(self, now_ns: int, distance: float) -> bool:
         """The progress checker's verdict; its reaction: the controller samples wider (and, with

@@ -17,11 +17,18 @@ escapes for the same goal, or when the way back is blocked, the status is ``stuc
 zero until a plan is feasible (and, for a hold, movable) again or a new goal comes. Without any
 way to reverse, a persistent no_solution is ``stuck`` and a hold changes nothing (the paper's
 forward-only truck, as before).
+
+``steer`` (``recovery_steer``) makes the escape the reverse leg of a K-turn: besides straight back,
+it tries both full locks and takes the free way back after which the truck faces the goal best
+(the navigator's ``rank``: the goal distance, by the cost's own measure, of the point one turning
+radius ahead of where the way back ends). Backing straight out of a pocket whose way on needs a
+turn returns the truck to the same pose facing the same wall; a forward-only planner cannot turn it.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -41,6 +48,7 @@ class RecoveryConfig:
     attempts: int = 2  # escapes per goal before "stuck"
     reverse: bool = False  # the escape may reverse although vehicle.allow_reverse is false
     on_hold: bool = True  # also escape from a hold (only acts when the truck can reverse)
+    steer: bool = False  # the escape may back up on full lock to turn toward the goal (module docstring)
 
     def __post_init__(self) -> None:
         if not (0.0 <= self.after_s <= 60.0):
@@ -51,7 +59,7 @@ class RecoveryConfig:
             raise ValueError(f"recovery_speed={self.speed!r} m/s must be in (0, 5]")
         if not (0 <= self.attempts <= 100):
             raise ValueError(f"recovery_attempts={self.attempts!r} must be in [0, 100]")
-        for name in ("reverse", "on_hold"):
+        for name in ("reverse", "on_hold", "steer"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"recovery_{name}={getattr(self, name)!r} must be true or false")
 
@@ -80,6 +88,24 @@ def reversing_vehicle(vehicle: VehicleConfig, speed: float) -> VehicleConfig:
     return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -float(speed)))
 
 
+# rank(poses (N, 3)) -> (N,): lower is a better pose to drive on from (the navigator's measure).
+Rank = Callable[[np.ndarray], np.ndarray]
+
+
+def escape_commands(config: RecoveryConfig, vehicle: VehicleConfig) -> list[np.ndarray]:
+    """The ways back an escape may take, straight first: with ``steer``, both full locks too."""
+    straight = reverse_command(config, vehicle)
+    if not config.steer or straight[0] >= 0.0:
+        return [straight]
+    return [straight] + [np.array([straight[0], side * vehicle.max_steer]) for side in (1.0, -1.0)]
+
+
+def ahead(poses: np.ndarray, distance: float) -> np.ndarray:
+    """Poses (N, 3) moved ``distance`` along their heading: where each one's nose points."""
+    poses = np.asarray(poses, dtype=float)
+    return poses + distance * np.stack([np.cos(poses[:, 2]), np.sin(poses[:, 2]), np.zeros(len(poses))], axis=1)
+
+
 class Recovery:
     def __init__(self) -> None:
         self.reset()
@@ -88,6 +114,7 @@ class Recovery:
         """A new goal or a new odometry track: a fresh start."""
         self.attempts = 0
         self.cause: str | None = None  # what started the escape under way
+        self._command = np.zeros(2)  # the escape's command (its way back), set when one starts
         self.solved()
 
     def solved(self) -> None:
@@ -104,7 +131,7 @@ class Recovery:
         return self.cause == HOLD_CAUSE and self._reverse_until_ns is not None
 
     def no_solution(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float,
-                    pose: np.ndarray, costmap: Costmap) -> Action:
+                    pose: np.ndarray, costmap: Costmap, rank: Rank | None = None) -> Action:
         zero = np.zeros(2)
         if self._since_ns is None:
             self._since_ns = now_ns
@@ -117,10 +144,10 @@ class Recovery:
         if config.after_s == 0.0 or waited < config.after_s:
             return Action("wait", zero)
         return self._escape(now_ns, config, vehicle, dt, pose, costmap, NO_SOLUTION_CAUSE,
-                            f"no solution for {waited:.1f} s")
+                            f"no solution for {waited:.1f} s", rank)
 
     def held(self, now_ns: int, held_s: float, why: str, config: RecoveryConfig, vehicle: VehicleConfig,
-             dt: float, pose: np.ndarray, costmap: Costmap) -> Action | None:
+             dt: float, pose: np.ndarray, costmap: Costmap, rank: Rank | None = None) -> Action | None:
         """The truck has been held (standing, or creeping below the navigator's hold speed)
         ``held_s`` s while driving to the goal and its plan cannot move it (``why``). An escape from a hold under way goes on; else one starts after
         ``after_s``. None: nothing to do (not yet, off, or no way to reverse): the plan drives."""
@@ -131,14 +158,15 @@ class Recovery:
         if (config.after_s == 0.0 or not config.on_hold or held_s < config.after_s
                 or reverse_command(config, vehicle)[0] >= 0.0):
             return None
-        return self._escape(now_ns, config, vehicle, dt, pose, costmap, HOLD_CAUSE, f"{why} for {held_s:.1f} s")
+        return self._escape(now_ns, config, vehicle, dt, pose, costmap, HOLD_CAUSE, f"{why} for {held_s:.1f} s",
+                            rank)
 
     def _continue(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float,
                   pose: np.ndarray, costmap: Costmap) -> Action | None:
         """The escape under way: reversing while its time lasts and the rest of the way back is
         free; None when it is over."""
         if now_ns < self._reverse_until_ns:
-            command = reverse_command(config, vehicle)
+            command = self._command
             if _clear_behind(pose, command, (self._reverse_until_ns - now_ns) / _NS,
                              reversing_vehicle(vehicle, config.speed), dt, costmap):
                 return Action("reverse", command, "recovery: reversing")
@@ -148,31 +176,47 @@ class Recovery:
         return None
 
     def _escape(self, now_ns: int, config: RecoveryConfig, vehicle: VehicleConfig, dt: float, pose: np.ndarray,
-                costmap: Costmap, cause: str, why: str) -> Action:
+                costmap: Costmap, cause: str, why: str, rank: Rank | None = None) -> Action:
         zero = np.zeros(2)
         if self.attempts >= config.attempts:
             return Action("stuck", zero, f"stuck: {why} after {self.attempts} recoveries")
-        command = reverse_command(config, vehicle)
-        if command[0] >= 0.0:
+        if reverse_command(config, vehicle)[0] >= 0.0:
             return Action("stuck", zero, f"stuck: {why} and reversing is not allowed (recovery_reverse is false "
                                          f"and vehicle.allow_reverse false or vehicle.v_min 0)")
-        if not _clear_behind(pose, command, config.reverse_s, reversing_vehicle(vehicle, config.speed), dt, costmap):
+        reversing = reversing_vehicle(vehicle, config.speed)
+        ways = [(c, end) for c in escape_commands(config, vehicle)
+                for free, end in [_way_back(pose, c, config.reverse_s, reversing, dt, costmap)] if free]
+        if not ways:
             return Action("stuck", zero, f"stuck: {why} and the way back is blocked")
+        command = ways[0][0]
+        if rank is not None and len(ways) > 1:
+            scores = np.asarray(rank(np.stack([end for _, end in ways])), dtype=float)
+            scores = np.where(np.isnan(scores), np.inf, scores)
+            best = int(np.argmin(scores))  # ties (and all inf) keep the first: straight back
+            command = ways[best][0] if scores[best] < scores[0] else command
         self.attempts += 1
         self.cause = cause
+        self._command = command
         self._reverse_until_ns = now_ns + int(config.reverse_s * _NS)
+        turn = "" if command[1] == 0.0 else f", steering {'left' if command[1] > 0 else 'right'}"
         return Action("reverse", command, f"recovery {self.attempts}/{config.attempts}: reversing "
-                                          f"{config.reverse_s:g} s at {-command[0]:g} m/s after {why}", started=True)
+                                          f"{config.reverse_s:g} s at {-command[0]:g} m/s{turn} after {why}", started=True)
 
 
 def _clear_behind(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle: VehicleConfig, dt: float,
                   costmap: Costmap) -> bool:
     """Is backing up with ``command`` for ``horizon`` s free on the map? A footprint already in
     contact may move out of it (the hits must be a prefix that ends before the last state)."""
+    return _way_back(pose, command, horizon, vehicle, dt, costmap)[0]
+
+
+def _way_back(pose: np.ndarray, command: np.ndarray, horizon: float, vehicle: VehicleConfig, dt: float,
+              costmap: Costmap) -> tuple[bool, np.ndarray]:
+    """(free, end pose) of backing up with ``command`` for ``horizon`` s (see _clear_behind)."""
     steps = max(1, math.ceil(horizon / dt))
     model = BicycleModel(vehicle, horizon / steps)
     states = model.rollout(np.asarray(pose, float), np.broadcast_to(model.clip(command), (1, steps, 2)))[0]
-    return leaves_contact(costmap.collides(states))
+    return leaves_contact(costmap.collides(states)), states[-1]
 
 
 def leaves_contact(hits: np.ndarray, end_free: bool = True) -> bool:
