@@ -87,6 +87,13 @@
       # pockets (UGE-MPC at 512, mpc_1 + mpc_3, 5 seeds each: 2/10 arrivals straight, 10/10
       # geodesic; docs/algorithms-notes.md, "Geodesic cost-to-go"). ~5 ms per cycle for the field.
       goal_distance: geodesic
+      # The search knows no heading: a gap the footprint fits through straight but a truck cannot
+      # turn into looked open, and the plan drove to its mouth and stood there (generated training
+      # worlds). Cells within 0.4 m of an obstacle are walls to the search (not to collisions), so
+      # gaps under 1.37 m close; with monitor_margin 0.1 below, UGE-MPC on the training worlds with
+      # the demo's timing: 25 -> 32 of 36 arrivals (docs/algorithms-notes.md, "Clearance of the
+      # search"; the check on the test worlds, every method, in docs/results.md, first section).
+      geodesic_clearance: 0.4  # m
       # Braking clearance in the planner, off: on the training worlds 100 / 1000 cut the collision
       # monitor's stops (58 -> 42 / 29 in 12 runs) and the arrivals (11/12 -> 8/12); the monitor
       # stays the braking check (docs/algorithms-notes.md, "Braking clearance in the planner").
@@ -95,10 +102,12 @@
       # command the monitor would brake, or whose stopping path passes within monitor_margin of
       # a mapped obstacle, costs 1000 once, so the plan picks a command the monitor passes with
       # room to spare. Without the margin a plan at the monitor's very edge met a wall once (the
-      # servo's lag; log-MPPI, gen_mpc_1016); figures in docs/algorithms-notes.md, "The collision
-      # monitor's rule in the planner", and docs/results.md, first section. ~1 ms per cycle.
+      # servo's lag 0.16 m; log-MPPI, gen_mpc_1016: it arrives at 0.1 and at 0.2); figures in
+      # docs/algorithms-notes.md, "The collision monitor's rule in the planner", and
+      # docs/results.md, first section. 0.1 rather than session 12's 0.2: on the training worlds
+      # 0.2 cost arrivals (UGE-MPC, demo timing: 30 of 36 at 0.1, 25 at 0.2). ~0.5 ms per cycle.
       lambda_monitor: 1000.0
-      monitor_margin: 0.2    # m
+      monitor_margin: 0.1    # m
     goal_radius: 0.25
     local_map:
       size: 20.0             # m, robot-centred window (the LiDAR sees 10 m)
