@@ -5,7 +5,8 @@ cost-to-go through the local costmap instead of the straight line), the standing
 control at 10 Hz over the 0.05 s model step, until the goal, a collision or the time limit.
 Run k uses seed ``seed + k`` for the controller and the LiDAR, whatever the method.
 ``--set progress.<field>=V`` sets the navigator's progress checker (progress.py) instead of a
-controller setting. Each trial records SPL against the feasibility search's shortest path and
+controller setting, ``--set cost.<field>=V`` a cost setting of every method (names as the node's;
+``goal_distance`` and ``lambda_u`` have their own flags). Each trial records SPL against the feasibility search's shortest path and
 the loop count (path_metrics.py).
 ``--params FILE`` (the node's params file, e.g. config/uge_mpc.yaml): every trial runs the
 navigator the controller node builds from FILE (its own loader, ``settings_from_values``) with the
@@ -50,6 +51,9 @@ _PROGRESS = meta_of(NavigatorConfig, "progress").prefix
 # --set vehicle.<field>=V changes the vehicle (another truck's geometry and limits: the planner's
 # model, the plant, the footprint checks and the SPL reference alike), names as the node's.
 _VEHICLE = meta_of(NavigatorSettings, "vehicle").prefix
+# --set cost.<field>=V: a CostConfig field of every method (e.g. cost.geodesic_clearance=0.4).
+_COST = meta_of(NavigatorSettings, "cost").prefix
+_COST_FLAGS = {"goal_distance": "--goal-distance", "lambda_u": "--lambda-u"}
 
 
 # Controller settings a trial sets itself (the simulator's model step; the hold from the control
@@ -61,7 +65,7 @@ def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
     """--set KEY=VALUE: (the controller settings, the navigator's ProgressConfig from progress.*);
     vehicle.* goes to :func:`actuator_setup`."""
     overrides = overrides or {}
-    controller = {k: v for k, v in overrides.items() if not k.startswith((_PROGRESS, _VEHICLE))}
+    controller = {k: v for k, v in overrides.items() if not k.startswith((_PROGRESS, _VEHICLE, _COST))}
     own = sorted(k for k in controller if k.rpartition(".")[2] in _TRIAL_OWN)
     if own:
         raise ValueError(f"--set {', '.join(own)}: set by the simulator (model step {SimConfig().model_dt:g} s, "
@@ -69,6 +73,18 @@ def split_overrides(overrides: dict | None) -> tuple[dict, ProgressConfig]:
     progress = {k: v for k, v in overrides.items() if k.startswith(_PROGRESS)}
     try:
         return controller, with_settings(ProgressConfig(), progress, _PROGRESS)
+    except ValueError as exc:
+        raise ValueError(f"--set: {exc}") from None
+
+
+def cost_setup(goal_distance: str, lambda_u: float, overrides: dict | None = None) -> CostConfig:
+    """Every method's CostConfig: the two flags' values, then the ``cost.*`` keys of ``overrides``."""
+    values = {k: v for k, v in (overrides or {}).items() if k.startswith(_COST)}
+    flagged = sorted(k for k in values if k[len(_COST):] in _COST_FLAGS)
+    if flagged:
+        raise ValueError(f"--set {', '.join(flagged)}: use {', '.join(_COST_FLAGS[k[len(_COST):]] for k in flagged)}")
+    try:
+        return with_settings(CostConfig(goal_distance=goal_distance, lambda_u=lambda_u), values, _COST)
     except ValueError as exc:
         raise ValueError(f"--set: {exc}") from None
 
@@ -122,7 +138,7 @@ class MpcBenchConfig:
             _plant(self.actuator)  # validates the actuator
             return
         actuator_setup(self.actuator, self.overrides)  # validates the vehicle.* settings
-        CostConfig(goal_distance=self.goal_distance, lambda_u=self.lambda_u)  # validates them
+        cost_setup(self.goal_distance, self.lambda_u, self.overrides)  # validates them and the cost.* settings
         SimConfig(time_limit=self.time_limit)  # validates the time limit
         controller, _progress = split_overrides(self.overrides)  # validates the progress.* settings
         for m in self.methods:
@@ -258,7 +274,7 @@ def trial_setup(spec: dict) -> tuple[Navigator, VehicleConfig, SimConfig]:
     controller, progress = split_overrides(spec.get("overrides"))
     settings = method_settings(spec["method"], spec["budget"], seed=spec["seed"], overrides=controller)
     sim = SimConfig(time_limit=spec["time_limit"], plant=plant)
-    cost = CostConfig(goal_distance=spec.get("goal_distance", "euclidean"), lambda_u=spec.get("lambda_u", 0.0))
+    cost = cost_setup(spec.get("goal_distance", "euclidean"), spec.get("lambda_u", 0.0), spec.get("overrides"))
     nav = navigator_settings(spec["method"], settings, vehicle, cost, sim)
     return Navigator(replace(nav, navigator=replace(nav.navigator, progress=progress))), vehicle, sim
 

@@ -38,8 +38,9 @@ def _common(p: argparse.ArgumentParser, worlds: str) -> None:
     p.add_argument("--no-figures", action="store_true", help="write results.json and table.md only")
     p.add_argument("--set", action="append", metavar="KEY=VALUE", dest="overrides",
                    help="controller setting for every method, e.g. temperature=0.01, or of one method "
-                        "(uge.selection=random); bench mpc also takes progress.* and vehicle.* (another "
-                        "vehicle: vehicle.wheelbase=0.8, vehicle.width=0.7, as the node's parameters) (repeatable)")
+                        "(uge.selection=random); bench mpc also takes progress.*, vehicle.* (another "
+                        "vehicle: vehicle.wheelbase=0.8, vehicle.width=0.7, as the node's parameters) and cost.* "
+                        "(cost.geodesic_clearance=0.4) (repeatable)")
     backends.add_arguments(p)
 
 
