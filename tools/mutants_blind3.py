@@ -177,9 +177,10 @@ MUTANTS: list[Mutant] = [
            "np.sign(speed) * np.maximum(abs(speed) - decel * dt * np.arange(1, braking + 1), 0.0)",
            "np.sign(speed) * np.maximum(abs(speed) - decel * dt * np.arange(braking), 0.0)",
            "the monitor's braking starts one step late and ends before the stop (off-by-one arange)"),
+    # (session 13: the line became the reverse_command test below; the mutant is otherwise as written)
     Mutant("b3_rec_zero_reverse_allowed", "uge_mpc_ros/recovery.py",
-           "if command[0] >= 0.0:",
-           "if command[0] > 0.0:",
+           "if reverse_command(config, vehicle)[0] >= 0.0:\n            return Action(\"stuck\"",
+           "if reverse_command(config, vehicle)[0] > 0.0:\n            return Action(\"stuck\"",
            "without reverse the recovery 'reverses' at 0 m/s (status recovering, an attempt spent) instead "
            "of reporting stuck"),
     Mutant("b3_odom_at_searchsorted_left", "uge_mpc_ros/odometry.py",
@@ -241,9 +242,10 @@ MUTANTS: list[Mutant] = [
            "        reached = np.where(walls, reached[ir, ic], reached)\n",
            "",
            "wall cells stay 'unreached': a start in contact with a wall falls back to the straight line"),
+    # (session 13: the key also holds the clearance; the mutant is otherwise as written)
     Mutant("b3_ctg_cache_key_y", "uge_mpc_ros/cost_to_go.py",
-           "key = (float(goal[0]), float(goal[1]))",
-           "key = (float(goal[0]), float(goal[0]))",
+           "key = (float(goal[0]), float(goal[1]), float(clearance))",
+           "key = (float(goal[0]), float(goal[0]), float(clearance))",
            "the cost-to-go cache key ignores y: a goal moved only in y reuses the old field"),
     Mutant("b3_cm_one_circle_fewer", "uge_mpc_ros/costmap.py",
            "count = math.ceil(vehicle.length / vehicle.width) + 1",

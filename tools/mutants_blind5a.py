@@ -161,9 +161,10 @@ MUTANTS: list[Mutant] = [
            "\"looped\": sum(v > 0 for v in loops)",
            "\"looped\": sum(v >= 0 for v in loops)",
            "Table II's 'runs with a loop' counts every run with a loop count, zero included (>= for >)"),
+    # (session 13: the trial's CostConfig comes from cost_setup, which also takes cost.* overrides)
     Mutant("b5a_bench_mpc_lambda_u_dropped", "uge_mpc_ros/bench/mpc.py",
-           "cost = CostConfig(goal_distance=spec.get(\"goal_distance\", \"euclidean\"), lambda_u=spec.get(\"lambda_u\", 0.0))",
-           "cost = CostConfig(goal_distance=spec.get(\"goal_distance\", \"euclidean\"))",
+           "cost = cost_setup(spec.get(\"goal_distance\", \"euclidean\"), spec.get(\"lambda_u\", 0.0), spec.get(\"overrides\"))",
+           "cost = cost_setup(spec.get(\"goal_distance\", \"euclidean\"), 0.0, spec.get(\"overrides\"))",
            "the MPC benchmark's --lambda-u is recorded in the spec and the meta but not passed to the "
            "trial's CostConfig (a config field read but not passed on)"),
 ]
