@@ -71,6 +71,7 @@ class Spec:
     odom_child_tf: bool = True
     tf_prefix: str = ""  # a namespaced robot's TF: /robot1/tf, /robot1/tf_static
     unset_odom_stamps: tuple[int, ...] = ()  # these odometry messages (and their /tf) have header stamp 0
+    invalid_odom_tf: tuple[int, ...] = ()  # these /tf odometry transforms have a zero quaternion (TF refuses them)
     unset_scan_stamps: tuple[int, ...] = ()  # these scans have header stamp 0
     scan_clock_offset: float = 0.0  # s: the LiDAR driver stamps on its own clock, this far off the odometry's
     extra: list = field(default_factory=list)  # (topic, msgtype, log_ns, message) written as well
@@ -242,7 +243,7 @@ def write_bag(path: Path, spec: Spec) -> Path:
                            out.odometry(ns, spec.odom_frame, child, reported, spec.speed)))
         if spec.odom_on_tf:
             tr = out.transform(0 if k in spec.unset_odom_stamps else stamp(t, odom_tf=True), spec.odom_frame, spec.base_frame, (pose[0], pose[1], 0.0),
-                               quaternion_of(yaw=float(pose[2])))
+                               (0.0, 0.0, 0.0, 0.0) if k in spec.invalid_odom_tf else quaternion_of(yaw=float(pose[2])))
             events.append((logged(t), 3, "/tf", tf_type, out.tf(tf_type, [tr])))
     n_scan = int(spec.duration * spec.scan_hz) + 1
     for k in range(n_scan):

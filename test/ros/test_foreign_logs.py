@@ -108,6 +108,23 @@ def test_odometry_from_tf_with_an_unset_stamp_is_skipped(tmp_path):
     assert any("/tf" in n and "stamp 0" in n for n in data.notes), data.notes
 
 
+def test_odometry_from_tf_refused_by_tf_adds_no_sample(tmp_path):
+    """Transform 10 of odom -> base_link on /tf has a zero quaternion: TF refuses it (a note says
+    so), and it is no odometry sample either. Before the fix the tree's previous transform was
+    added again with the refused one's stamp: a stale pose stamped as new."""
+    good = load_bag(_bag(tmp_path, "good", fmt="mcap", odom_topic=None, odom_on_tf=True, duration=1.5))
+    data = load_bag(_bag(tmp_path, "bad", fmt="mcap", odom_topic=None, odom_on_tf=True, duration=1.5,
+                         invalid_odom_tf=(10,)))
+    assert len(good.odom) == 31 and len(data.odom) == 30
+    refused_stamp = good.odom[10][0]
+    assert refused_stamp not in {t for t, _ in data.odom}
+    kept = dict(data.odom)
+    for t, pose in good.odom:
+        if t != refused_stamp:
+            np.testing.assert_allclose(kept[t], pose, atol=1e-9)  # every other sample as without the fault
+    assert any("TF odom -> base_link refused" in n for n in data.notes), data.notes
+
+
 def test_scans_on_a_clock_behind_the_odometry_are_named_stale_in_the_error(tmp_path, capsys):
     """The LiDAR's computer stamps 5 s behind the odometry's (clocks not synchronised): every
     scan is stale when its cycle comes. The one error line names that (the refusal of nearly

@@ -337,12 +337,16 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     tree = data.tf_static
     refused: dict[str, str] = {}
 
-    def put(tfs, static: bool) -> None:
+    def put(tfs, static: bool) -> list[tuple[str, int]]:
+        """Set each transform; the (child, stamp) of those the tree took."""
+        taken = []
         for parent, child, xyz, q, ns in tfs:
             try:
                 tree.set(parent, child, xyz, q, stamp_ns=ns, static=static)
+                taken.append((child, ns))
             except FrameError as exc:  # the node refuses it as well
                 refused.setdefault(f"{parent} -> {child}", str(exc))
+        return taken
 
     put(statics, True)
     links = set(chain or ())
@@ -367,7 +371,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
                     continue
             data.odom.append((ns, pose))
         elif kind == "tf":
-            put(payload, False)
+            taken = put(payload, False)
             if anchor is not None and data.goals:
                 try:
                     moved_goal = tree.lookup(data.odom_frame, anchor[0]).apply((anchor[1], anchor[2], 0.0))[:2]
@@ -375,7 +379,9 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
                     moved_goal = None
                 if moved_goal is not None and float(np.hypot(*(moved_goal - data.goals[-1][1]))) > _GOAL_TOLERANCE:
                     data.goals.append((log_ns - delay, np.asarray(moved_goal, dtype=float)))
-            moved = [ns for _, child, _, _, ns in payload if child in links]
+            # only a transform the tree took moves the chain: a refused one (say, a NaN quaternion)
+            # would otherwise stamp the previous pose as new
+            moved = [ns for child, ns in taken if child in links]
             if moved and max(moved) == 0:  # unset stamps: the tree keeps the newer transform, no sample
                 unset_tf += 1
             elif moved:
