@@ -210,7 +210,7 @@ class GoalField:
 def compute(costmap: Costmap, goal: np.ndarray, clearance: float = 0.0) -> GoalField:
     """The field of (costmap, goal), without the cache (``clearance``: see search_walls)."""
     goal = np.asarray(goal, dtype=float)[:2]
-    walls = search_walls(costmap, goal, clearance) if np.isfinite(goal).all() else collision_walls(costmap)
+    walls = search_walls(costmap, goal, clearance)  # a non-finite goal is refused by seeds()
     res, origin = costmap.resolution, costmap.origin
     cells, dist, status = seeds(walls, res, origin, goal)
     height, width = walls.shape

@@ -165,9 +165,7 @@ class Costmap:
 
     def footprint_cost_numpy(self, states: np.ndarray) -> np.ndarray:
         """The vectorised numpy reference of footprint_cost."""
-        cx, cy = self.footprint.centres(states)
-        row, col = self.cell_of(cx, cy)
-        return self._padded[row, col].max(axis=-1)
+        return self._footprint_max_numpy(self._padded, states)
 
     def _footprint_max(self, padded: np.ndarray, states: np.ndarray) -> np.ndarray:
         """max over the footprint's circles of a padded per-cell field at states (..., 3)."""
@@ -178,6 +176,9 @@ class Costmap:
             kernels.footprint_cost_flat(flat, padded, self.origin[0], self.origin[1],
                                         self.resolution, self._offsets, out)
             return out.reshape(states.shape[:-1])
+        return self._footprint_max_numpy(padded, states)
+
+    def _footprint_max_numpy(self, padded: np.ndarray, states: np.ndarray) -> np.ndarray:
         cx, cy = self.footprint.centres(states)
         row, col = self.cell_of(cx, cy)
         return padded[row, col].max(axis=-1)

@@ -25,7 +25,7 @@ import numpy as np
 from . import cost_to_go
 from .command_stage import CommandStage
 from .controllers import Controller, Plan, SamplerConfig, make_config, make_controller, methods
-from .cost import CostConfig
+from .cost import CostConfig, CostInputs, GoalDistanceTerm
 from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
 from .frames import PlanarMount
@@ -515,21 +515,20 @@ class Navigator:
 
     def _escape_rank(self, pose: np.ndarray, costmap: Costmap):
         """recovery_steer: how well a pose faces the goal, for choosing an escape's way back: the
-        goal distance (the cost's measure: geodesic when the cost uses it, or the progress
-        checker switched to it) of the point one turning radius ahead. None: the option is off."""
+        controller's own goal-distance term (straight line or geodesic, as the cost in force,
+        progress checker's switch included) at the point one turning radius ahead. None: the
+        option is off."""
         if not self.settings.navigator.recovery_steer:
             return None
-        vehicle, goal = self.settings.vehicle, self.goal
+        vehicle, goal, cost = self.settings.vehicle, self.goal, self.controller.cost_config
         reach = vehicle.wheelbase / math.tan(vehicle.max_steer)
-        geodesic = self.settings.cost.goal_distance == "geodesic" or self.progress.use_geodesic
+        term = GoalDistanceTerm(1.0, cost.goal_distance, cost.geodesic_clearance)
 
         def rank(ends: np.ndarray) -> np.ndarray:
-            points = ahead(ends, reach)
-            if not geodesic:
-                return np.hypot(points[:, 0] - goal[0], points[:, 1] - goal[1])
-            # the field judges reachability from a batch's first state: the truck's own pose
-            batch = np.concatenate([np.asarray(pose, float)[None], points])[None]
-            return cost_to_go.goal_field(costmap, goal, self.settings.cost.geodesic_clearance).distance(batch)[0, 1:]
+            # one batch whose first state is the truck's own pose: the geodesic field judges
+            # reachability from a batch's first state
+            batch = np.concatenate([np.asarray(pose, float)[None], ahead(ends, reach)])[None]
+            return term.values(CostInputs(batch, np.zeros((1, 0, 2)), costmap, goal))[0, 1:]
 
         return rank
 
