@@ -163,6 +163,10 @@ def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
 
     rig.feed_until(lambda: estop_pub.get_subscription_count() > 0, 30.0, "e_stop matched")
     estop_pub.publish(Bool(data=True))  # now both hold
+    # a matched subscription is not a delivered message: wait until the node reports the topic's
+    # stop too, or the service call below may overtake it (seen once in a fresh-clone CI run)
+    rig.feed_until(lambda: rig.summaries and rig.summaries[-1]["e_stop"] == "stopped by ~/enable and e_stop", 30.0,
+                   "the topic's e-stop reported")
     answer = client.call(enable, SetBool.Request(data=True))
     assert answer.success and "e_stop" in answer.message and "stopped" in answer.message
     held()  # the topic still holds the truck
