@@ -5,12 +5,14 @@ from __future__ import annotations
 import contextlib
 import subprocess
 import time
+import weakref
 from pathlib import Path
 from typing import Callable, Iterator
 
 from uge_mpc_ros.ros.closed_loop import package_file
 
 PARAMS_FILE = package_file("config/uge_mpc.yaml")
+RESEND_AFTER = 2.0  # s without an answer before a harmless request is sent again (see Client.call)
 
 
 @contextlib.contextmanager
@@ -46,6 +48,7 @@ class Client:
         self.node = rclpy.create_node("test_client", context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
+        self._answered: weakref.WeakSet = weakref.WeakSet()  # clients whose response path is matched
 
     def spin_for(self, seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -63,11 +66,41 @@ class Client:
                                      + (f"\n{evidence()}" if evidence is not None else ""))
             self.executor.spin_once(timeout_sec=0.02)
 
-    def call(self, client, request, timeout: float = 10.0):
+    def call(self, client, request, timeout: float = 10.0, probe=None):
+        """Send ``request`` through ``client`` and return the answer.
+
+        A service drops an answer while it has not matched this client's response reader: Fast
+        DDS waits 100 ms, then drops it ("failed to send response ... (timeout)", rmw_fastrtps
+        pull requests 390 and 467), which a loaded machine hits just after discovery although
+        ``wait_for_service`` returned. So a client's first exchange is resent until answered, and
+        resending must be harmless: ``request`` itself when ``probe`` is None (it is idempotent:
+        gets, the e-stop's on/off over one client), else ``probe``, a request without effect,
+        until answered, then ``request`` once."""
         assert client.wait_for_service(timeout_sec=timeout), f"service {client.srv_name} not available"
+        end = time.monotonic() + timeout
+        if client not in self._answered:
+            first = self._resend_until_answered(client, request if probe is None else probe, end)
+            self._answered.add(client)
+            if probe is None:
+                return first
         future = client.call_async(request)
-        self.spin_until(future.done, timeout, f"{client.srv_name} answer")
+        self.spin_until(future.done, max(end - time.monotonic(), 0.0), f"{client.srv_name} answer")
         return future.result()
+
+    def _resend_until_answered(self, client, request, end: float):
+        futures = [client.call_async(request)]
+        sent = time.monotonic()
+        while True:
+            for future in futures:  # the earliest answer; all were sent in order on one client
+                if future.done():
+                    return future.result()
+            now = time.monotonic()
+            if now > end:
+                raise AssertionError(f"timed out waiting for {client.srv_name} answer (sent {len(futures)} times)")
+            if now - sent > RESEND_AFTER:
+                futures.append(client.call_async(request))
+                sent = now
+            self.executor.spin_once(timeout_sec=0.02)
 
     def close(self) -> None:
         import rclpy
@@ -76,6 +109,31 @@ class Client:
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
 
+
+
+NOT_A_TRANSITION = 255  # no lifecycle state offers it: the node answers success=false (lifecycle_guard)
+
+
+def change_state(client: Client, node: str, transition: int | None = None, label: str = "",
+                 timeout: float = 30.0) -> bool:
+    """Ask ``node``'s ``~/change_state`` for a transition by id or label; whether it was taken.
+    A transition is not harmless to resend, so the response path is probed first."""
+    from lifecycle_msgs.srv import ChangeState
+
+    srv = client.node.create_client(ChangeState, f"{node}/change_state")
+    req, probe = ChangeState.Request(), ChangeState.Request()
+    req.transition.id, req.transition.label = transition or 0, label
+    probe.transition.id = NOT_A_TRANSITION
+    return client.call(srv, req, timeout=timeout, probe=probe).success
+
+
+def set_parameters(client: Client, node: str, params: list, timeout: float = 10.0) -> list:
+    """``node``'s ``~/set_parameters``; the results (the empty request probes the response path)."""
+    from rcl_interfaces.srv import SetParameters
+
+    srv = client.node.create_client(SetParameters, f"{node}/set_parameters")
+    return client.call(srv, SetParameters.Request(parameters=params), timeout=timeout,
+                       probe=SetParameters.Request()).results
 
 
 def assert_running(*procs: subprocess.Popen) -> None:

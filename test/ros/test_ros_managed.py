@@ -10,13 +10,13 @@ import signal
 import pytest
 import yaml
 from lifecycle_msgs.msg import Transition
-from lifecycle_msgs.srv import ChangeState, GetState
+from lifecycle_msgs.srv import GetState
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
-from rcl_interfaces.srv import GetParameters, SetParameters
+from rcl_interfaces.srv import GetParameters
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from ros_helpers import PARAMS_FILE, Rig, assert_running, wait_for_log
+from ros_helpers import PARAMS_FILE, Rig, assert_running, change_state, set_parameters, wait_for_log
 from std_msgs.msg import Bool, String
 from std_srvs.srv import SetBool
 
@@ -33,18 +33,14 @@ def get_param(client, node: str, name: str):
 
 
 def set_bool_param(client, node: str, name: str, value: bool):
-    srv = client.node.create_client(SetParameters, f"{node}/set_parameters")
     msg = ParameterMsg(name=name, value=ParameterValue(type=ParameterType.PARAMETER_BOOL, bool_value=value))
-    return client.call(srv, SetParameters.Request(parameters=[msg])).results[0]
+    return set_parameters(client, node, [msg])[0]
 
 
 def lifecycle(client, node: str, transition: int | None = None) -> str:
     """Trigger ``transition`` (if given) through ``~/change_state``; the state from ``~/get_state``."""
     if transition is not None:
-        srv = client.node.create_client(ChangeState, f"{node}/change_state")
-        req = ChangeState.Request()
-        req.transition.id = transition
-        assert client.call(srv, req, timeout=30.0).success, f"transition {transition} refused"
+        assert change_state(client, node, transition), f"transition {transition} refused"
     srv = client.node.create_client(GetState, f"{node}/get_state")
     return client.call(srv, GetState.Request(), timeout=20.0).current_state.label
 
@@ -118,10 +114,7 @@ def test_lifecycle_transitions_over_the_services(launch, client):
     assert lifecycle(client, node, Transition.TRANSITION_DEACTIVATE) == "inactive"
     assert lifecycle(client, node, Transition.TRANSITION_CLEANUP) == "unconfigured"
     assert lifecycle(client, node, Transition.TRANSITION_CONFIGURE) == "inactive"
-    srv = client.node.create_client(ChangeState, f"{node}/change_state")
-    req = ChangeState.Request()
-    req.transition.id = Transition.TRANSITION_INACTIVE_SHUTDOWN
-    assert client.call(srv, req, timeout=30.0).success
+    assert change_state(client, node, Transition.TRANSITION_INACTIVE_SHUTDOWN)
     assert ctrl.wait(20.0) == 0, ctrl.log.read_text()[-3000:]
     assert zero(rig.drives[-1]) and "Traceback" not in ctrl.log.read_text()
 
@@ -129,16 +122,30 @@ def test_lifecycle_transitions_over_the_services(launch, client):
 def test_a_configure_with_invalid_parameters_fails_and_the_node_stays_unconfigured(launch, client):
     node = "/uge_mpc_node"
     ctrl = launch("controller", autostart=False, **{"uge.num_particles": 60})
-    srv = client.node.create_client(ChangeState, f"{node}/change_state")
-    req = ChangeState.Request()
-    req.transition.id = Transition.TRANSITION_CONFIGURE
-    assert not client.call(srv, req, timeout=30.0).success
+    assert not change_state(client, node, Transition.TRANSITION_CONFIGURE)
     assert lifecycle(client, node) == "unconfigured"
     assert "exceeds sample_budget=512" in wait_for_log(ctrl, "configure refused")
     assert_running(ctrl)
 
 
 # -- 12.4 e-stop -----------------------------------------------------------------------------------
+def test_a_transition_the_state_does_not_offer_is_refused_and_the_node_keeps_running(launch, client):
+    """rclpy's own ~/change_state raises out of the executor on such a request (rcl_lifecycle:
+    "Transition is not registered"), which ended the process; rclcpp answers success=false. A
+    repeated configure is what a lifecycle manager re-sends when an answer was lost."""
+    node = "/uge_mpc_node"
+    ctrl = launch("controller", autostart=False)
+    assert lifecycle(client, node, Transition.TRANSITION_CONFIGURE) == "inactive"
+    for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_DEACTIVATE, 200):
+        assert not change_state(client, node, transition), transition
+    assert not change_state(client, node, label="no_such_transition")
+    assert lifecycle(client, node) == "inactive"
+    assert "refused transition 200" in wait_for_log(ctrl, "not offered in state inactive")
+    assert lifecycle(client, node, Transition.TRANSITION_ACTIVATE) == "active"  # still managed
+    assert_running(ctrl)
+    assert "Traceback" not in ctrl.log.read_text()
+
+
 def test_e_stop_service_and_topic_latch_and_both_must_release(launch, client):
     ctrl = launch("controller", params_file=PARAMS_FILE, **GOAL)
     rig = Rig(client)

@@ -14,9 +14,9 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
-from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
+from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters
 from rclpy.parameter import parameter_value_to_python
-from ros_helpers import PARAMS_FILE, assert_running
+from ros_helpers import PARAMS_FILE, assert_running, set_parameters
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.conversions import command_of_drive, parse_diagnostics
@@ -61,8 +61,7 @@ def _value(v) -> ParameterValue:
 
 
 def set_param(client, name, value):
-    srv = client.node.create_client(SetParameters, f"{NODE}/set_parameters")
-    return client.call(srv, SetParameters.Request(parameters=[ParameterMsg(name=name, value=_value(value))])).results[0]
+    return set_parameters(client, NODE, [ParameterMsg(name=name, value=_value(value))])[0]
 
 
 def get_param(client, name):

@@ -53,6 +53,7 @@ from ..dynamics import VehicleConfig
 from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .footprint import footprint_msg
+from .lifecycle_guard import refuse_unavailable_transitions
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
                      ros_value, safety_notes, settings_from_values)
@@ -95,6 +96,7 @@ def limited_from(sent: np.ndarray, command: np.ndarray, vehicle, period: float,
 class ControllerNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NAME)
+        refuse_unavailable_transitions(self)  # rclpy would end the process on one
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))
         refuse_unknown_parameters(self)  # a misspelt name in the params file must not pass unseen
