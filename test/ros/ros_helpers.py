@@ -110,7 +110,6 @@ class Client:
         rclpy.try_shutdown(context=self.context)
 
 
-
 NOT_A_TRANSITION = 255  # no lifecycle state offers it: the node answers success=false (lifecycle_guard)
 
 
