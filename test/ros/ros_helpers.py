@@ -10,9 +10,9 @@ from pathlib import Path
 from typing import Callable, Iterator
 
 from uge_mpc_ros.ros.closed_loop import package_file
+from uge_mpc_ros.ros.service_call import first_answer
 
 PARAMS_FILE = package_file("config/uge_mpc.yaml")
-RESEND_AFTER = 2.0  # s without an answer before a harmless request is sent again (see Client.call)
 
 
 @contextlib.contextmanager
@@ -67,40 +67,23 @@ class Client:
             self.executor.spin_once(timeout_sec=0.02)
 
     def call(self, client, request, timeout: float = 10.0, probe=None):
-        """Send ``request`` through ``client`` and return the answer.
-
-        A service drops an answer while it has not matched this client's response reader: Fast
-        DDS waits 100 ms, then drops it ("failed to send response ... (timeout)", rmw_fastrtps
-        pull requests 390 and 467), which a loaded machine hits just after discovery although
-        ``wait_for_service`` returned. So a client's first exchange is resent until answered, and
-        resending must be harmless: ``request`` itself when ``probe`` is None (it is idempotent:
-        gets, the e-stop's on/off over one client), else ``probe``, a request without effect,
-        until answered, then ``request`` once."""
+        """Send ``request`` through ``client`` and return the answer. A client's first exchange is
+        resent until answered (an answer can be lost just after discovery: ros/service_call.py),
+        and resending must be harmless: ``request`` itself when ``probe`` is None (it is
+        idempotent: gets, the e-stop's on/off over one client), else ``probe``, a request without
+        effect, until answered, then ``request`` once."""
         assert client.wait_for_service(timeout_sec=timeout), f"service {client.srv_name} not available"
         end = time.monotonic() + timeout
         if client not in self._answered:
-            first = self._resend_until_answered(client, request if probe is None else probe, end)
+            first = first_answer(lambda: client.call_async(request if probe is None else probe),
+                                 lambda seconds: self.executor.spin_once(timeout_sec=seconds), timeout)
+            assert first is not None, f"timed out after {timeout:g} s waiting for {client.srv_name} answer (resent)"
             self._answered.add(client)
             if probe is None:
                 return first
         future = client.call_async(request)
         self.spin_until(future.done, max(end - time.monotonic(), 0.0), f"{client.srv_name} answer")
         return future.result()
-
-    def _resend_until_answered(self, client, request, end: float):
-        futures = [client.call_async(request)]
-        sent = time.monotonic()
-        while True:
-            for future in futures:  # the earliest answer; all were sent in order on one client
-                if future.done():
-                    return future.result()
-            now = time.monotonic()
-            if now > end:
-                raise AssertionError(f"timed out waiting for {client.srv_name} answer (sent {len(futures)} times)")
-            if now - sent > RESEND_AFTER:
-                futures.append(client.call_async(request))
-                sent = now
-            self.executor.spin_once(timeout_sec=0.02)
 
     def close(self) -> None:
         import rclpy

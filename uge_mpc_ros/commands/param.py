@@ -36,6 +36,7 @@ def run(args: argparse.Namespace) -> int:
     from rclpy.signals import SignalHandlerOptions
 
     from ..ros import dds_env
+    from ..ros.service_call import first_answer
 
     if args.verb != "list" and not args.name:
         raise ValueError(f"param {args.verb} needs a parameter name")
@@ -47,7 +48,14 @@ def run(args: argparse.Namespace) -> int:
     node = rclpy.create_node("uge_mpc_param_client")
     client = AsyncParameterClient(node, args.node.lstrip("/"))
 
-    def call(future):
+    def call(send):
+        """The answer to ``send()`` (an idempotent request, resent if an answer is lost)."""
+        answer = first_answer(send, lambda seconds: rclpy.spin_once(node, timeout_sec=seconds), args.timeout)
+        if answer is None:
+            raise OSError(f"no answer from {args.node} within {args.timeout:g} s")
+        return answer
+
+    def call_once(future):
         rclpy.spin_until_future_complete(node, future, timeout_sec=args.timeout)
         if not future.done():
             raise OSError(f"no answer from {args.node} within {args.timeout:g} s")
@@ -57,17 +65,17 @@ def run(args: argparse.Namespace) -> int:
         if not client.wait_for_services(timeout_sec=args.timeout):
             raise OSError(f"node {args.node} not found on domain {domain} (no parameter services)")
         if args.verb == "list":
-            for name in sorted(call(client.list_parameters()).result.names):
+            for name in sorted(call(client.list_parameters).result.names):
                 print(f"  {name}")
             return 0
         if args.verb == "get":
-            value = call(client.get_parameters([args.name])).values[0]
+            value = call(lambda: client.get_parameters([args.name])).values[0]
             if value.type == ParameterType.PARAMETER_NOT_SET:
                 print(f"parameter {args.name} not set")
                 return 1
             print(f"{args.name}: {parameter_value_to_python(value)!r}")
             return 0
-        descriptor = call(client.describe_parameters([args.name])).descriptors[0]
+        descriptor = call(lambda: client.describe_parameters([args.name])).descriptors[0]
         if args.verb == "describe":
             print(f"parameter {args.name}\n  type: {Parameter.Type(descriptor.type).name}\n"
                   f"  description: {descriptor.description}\n  read only: {descriptor.read_only}")
@@ -79,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
         value = yaml.safe_load(args.value)
         if descriptor.type == ParameterType.PARAMETER_DOUBLE and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
-        result = call(client.set_parameters([Parameter(args.name, value=value)])).results[0]
+        call(lambda: client.set_parameters([]))  # a harmless probe: a set is sent once
+        result = call_once(client.set_parameters([Parameter(args.name, value=value)])).results[0]
         if result.successful:
             print("Set parameter successful")
             return 0
