@@ -54,6 +54,7 @@ from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .footprint import footprint_msg
 from .lifecycle_guard import refuse_unavailable_transitions
+from .parameter_guard import refuse_unknown_parameter_types
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
                      ros_value, safety_notes, settings_from_values)
@@ -97,6 +98,7 @@ class ControllerNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NAME)
         refuse_unavailable_transitions(self)  # rclpy would end the process on one
+        refuse_unknown_parameter_types(self)  # likewise on a ParameterValue.type it does not know
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))
         refuse_unknown_parameters(self)  # a misspelt name in the params file must not pass unseen

@@ -1,0 +1,69 @@
+"""Session 14 review over DDS: inputs on the controller node's ROS surface that ended its process,
+hung it or let a wrong command out. Each test fails on the code before its fix."""
+
+from __future__ import annotations
+
+import signal
+
+import pytest
+from rcl_interfaces.msg import Parameter as ParameterMsg
+from rcl_interfaces.msg import ParameterType, ParameterValue
+from rcl_interfaces.srv import GetParameters, SetParametersAtomically
+from rclpy.parameter import parameter_value_to_python
+from ros_helpers import assert_running, set_parameters, wait_for_log
+
+from uge_mpc_ros.ros import dds_env
+from uge_mpc_ros.ros.closed_loop import node_command, start_process, stop_process
+
+pytestmark = pytest.mark.dds
+NODE = "/uge_mpc_node"
+
+
+def get_param(client, name: str):
+    srv = client.node.create_client(GetParameters, f"{NODE}/get_parameters")
+    return parameter_value_to_python(client.call(srv, GetParameters.Request(names=[name]), timeout=20.0).values[0])
+
+
+def set_atomically(client, params: list):
+    """``~/set_parameters_atomically`` (the empty request, which sets nothing, probes the response path)."""
+    srv = client.node.create_client(SetParametersAtomically, f"{NODE}/set_parameters_atomically")
+    return client.call(srv, SetParametersAtomically.Request(parameters=params), timeout=20.0,
+                       probe=SetParametersAtomically.Request()).result
+
+
+def double(name: str, value: float) -> ParameterMsg:
+    return ParameterMsg(name=name, value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value))
+
+
+def test_a_parameter_of_an_unknown_type_is_refused_and_the_node_keeps_running(launch, client):
+    """ParameterValue.type is a uint8 of which 0-9 are defined; rclpy's parameter service turns
+    any other into ``Parameter.Type(99)`` unguarded, and its ValueError left the executor: the
+    controller process ended (a client built against a newer rcl_interfaces, a corrupt bridge)."""
+    ctrl = launch("controller", safety_time=0.3)
+    bogus = ParameterMsg(name="safety_time", value=ParameterValue(type=99, double_value=0.0))
+    result = set_parameters(client, NODE, [bogus])[0]
+    assert not result.successful and "type 99" in result.reason, result
+    result = set_atomically(client, [double("goal_x", 2.0), bogus])
+    assert not result.successful and "type 99" in result.reason, result
+    assert get_param(client, "safety_time") == 0.3 and get_param(client, "goal_x") == 0.0  # nothing applied
+    assert set_parameters(client, NODE, [double("safety_time", 0.25)])[0].successful  # the service still works
+    assert get_param(client, "safety_time") == 0.25
+    assert "unknown type 99" in wait_for_log(ctrl, "parameter refused")
+    assert_running(ctrl)
+    assert "Traceback" not in ctrl.log.read_text()
+
+
+def test_cmd_watchdog_survives_a_parameter_of_an_unknown_type(domain_id, client, tmp_path):
+    """The same request to the stall watchdog between controller and drive: it ended too, and
+    the drive then held the last command unwatched."""
+    log = tmp_path / "cmd_watchdog.log"
+    proc = start_process(node_command("uge_mpc_ros.ros.cmd_watchdog", None, {}), dds_env.child_env(domain_id), log)
+    proc.log = log
+    try:
+        bogus = ParameterMsg(name="timeout", value=ParameterValue(type=200))
+        result = set_parameters(client, "/cmd_watchdog", [bogus], timeout=20.0)[0]
+        assert not result.successful and "type 200" in result.reason, result
+        assert "unknown type 200" in wait_for_log(proc, "parameter refused")
+        assert_running(proc)
+    finally:
+        stop_process(proc, signal.SIGINT, timeout=5.0)

@@ -1,0 +1,69 @@
+"""Answer a parameter of an unknown type on ``~/set_parameters`` with successful=false.
+
+``rcl_interfaces/ParameterValue.type`` is a uint8 of which 0-9 are defined. rclpy's parameter
+service (``ParameterService._set_parameters_callback`` and ``_set_parameters_atomically_callback``
+in rclpy/parameter_service.py, Jazzy) turns every request entry into ``Parameter.Type(type)``
+without a guard: any other value raises ValueError out of the executor and ends the process (a
+client built against another rcl_interfaces, a bridge or a fuzzer is enough). rclcpp refuses it.
+"""
+
+from __future__ import annotations
+
+from rcl_interfaces.msg import SetParametersResult
+from rcl_interfaces.srv import SetParameters, SetParametersAtomically
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+KNOWN_TYPES = frozenset(t.value for t in Parameter.Type)
+
+
+def _refusal(param) -> SetParametersResult | None:
+    """The refusal of a request entry whose type rclpy cannot read, or None."""
+    if param.value.type in KNOWN_TYPES:
+        return None
+    return SetParametersResult(successful=False, reason=f"parameter {param.name!r}: unknown type {param.value.type} "
+                                                        f"(rcl_interfaces/ParameterType defines 0-9)")
+
+
+def refuse_unknown_parameter_types(node: Node) -> None:
+    """Wrap ``node``'s ``~/set_parameters`` and ``~/set_parameters_atomically`` callbacks: an entry
+    of an unknown type is refused (logged, successful=false, nothing else of an atomic request
+    set); the other entries of a ``set_parameters`` request are set one by one, as rclpy does."""
+    for service in node.services:  # rclpy keeps the parameter services' handles to itself
+        if service.srv_type is SetParameters:
+            service.callback = _guard_each(node, service.callback)
+        elif service.srv_type is SetParametersAtomically:
+            service.callback = _guard_all(node, service.callback)
+
+
+def _warn(node: Node, refusal: SetParametersResult) -> None:
+    node.get_logger().warning(f"parameter refused: {refusal.reason}", throttle_duration_sec=2.0)
+
+
+def _guard_each(node: Node, handle):
+    def guarded(request: SetParameters.Request, response: SetParameters.Response) -> SetParameters.Response:
+        if all(_refusal(p) is None for p in request.parameters):
+            return handle(request, response)
+        for param in request.parameters:
+            refusal = _refusal(param)
+            if refusal is not None:
+                _warn(node, refusal)
+                response.results.append(refusal)
+            else:  # one entry at a time, as rclpy's own loop sets them
+                one = handle(SetParameters.Request(parameters=[param]), SetParameters.Response())
+                response.results.extend(one.results)
+        return response
+    return guarded
+
+
+def _guard_all(node: Node, handle):
+    def guarded(request: SetParametersAtomically.Request,
+                response: SetParametersAtomically.Response) -> SetParametersAtomically.Response:
+        for param in request.parameters:
+            refusal = _refusal(param)
+            if refusal is not None:
+                _warn(node, refusal)
+                response.result = refusal
+                return response
+        return handle(request, response)
+    return guarded
