@@ -10,7 +10,8 @@ from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
 from rcl_interfaces.srv import GetParameters, SetParametersAtomically
 from rclpy.parameter import parameter_value_to_python
-from ros_helpers import assert_running, set_parameters, wait_for_log
+from ros_helpers import PARAMS_FILE, Rig, assert_running, set_parameters, wait_for_log
+from rosgraph_msgs.msg import Clock
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.closed_loop import node_command, start_process, stop_process
@@ -67,3 +68,25 @@ def test_cmd_watchdog_survives_a_parameter_of_an_unknown_type(domain_id, client,
         assert_running(proc)
     finally:
         stop_process(proc, signal.SIGINT, timeout=5.0)
+
+
+def test_a_negative_clock_is_dropped_and_the_node_keeps_cycling_on_the_last_time(launch, client):
+    """builtin_interfaces/Time.sec is an int32: a /clock at sec -1 (a simulator or bag tool that
+    subtracts an offset) went to rclpy's ``Time.from_msg`` in its TimeSource, whose ValueError
+    ("Seconds value must not be negative") left the executor: with use_sim_time the controller
+    process ended, the drive kept its last command."""
+    ctrl = launch("controller", params_file=PARAMS_FILE, use_sim_time=True, goal_x=5.0, goal_y=0.0, goal_enabled=True)
+    rig = Rig(client, sim_clock=True)
+    rig.wait_connected()
+    rig.wait_driving()
+    bad = Clock()
+    bad.clock.sec, bad.clock.nanosec = -1, 0
+    # best effort, depth 1: sent with every tick until the node says it dropped one
+    rig.feed_until(lambda: "/clock refused" in ctrl.log.read_text() or ctrl.poll() is not None, 30.0,
+                   "the refusal of the negative /clock", extra=lambda: rig.clock_pub.publish(bad))
+    assert_running(ctrl)
+    assert "Seconds value must not be negative" not in ctrl.log.read_text()
+    k = len(rig.cycles)
+    rig.feed_until(lambda: len(rig.cycles) >= k + 5, 30.0, "cycles on the good /clock after the bad one")
+    assert rig.cycles[-1]["status"] == "driving", rig.evidence()
+    assert_running(ctrl)

@@ -36,6 +36,7 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
+from .clock_guard import refuse_negative_clock
 from .parameter_guard import refuse_unknown_parameter_types
 from .runtime import StartupError, refuse_unknown_parameters, run_node
 
@@ -71,6 +72,7 @@ class CmdWatchdog(Node):
     def __init__(self, **node_options) -> None:
         super().__init__(NAME, **node_options)
         refuse_unknown_parameter_types(self)  # rclpy would end the process on an unknown ParameterValue.type
+        refuse_negative_clock(self)  # and on a /clock before 1970 with use_sim_time
         self.declare_parameter("timeout", 0.25, ParameterDescriptor(
             description="s without an input command after which zero is published", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0, step=0.0)]))

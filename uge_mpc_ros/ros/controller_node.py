@@ -52,6 +52,7 @@ from .. import kernels
 from ..dynamics import VehicleConfig
 from ..navigator import Cycle, Navigator
 from . import conversions as cv
+from .clock_guard import refuse_negative_clock
 from .footprint import footprint_msg
 from .lifecycle_guard import refuse_unavailable_transitions
 from .parameter_guard import refuse_unknown_parameter_types
@@ -99,6 +100,7 @@ class ControllerNode(LifecycleNode):
         super().__init__(NAME)
         refuse_unavailable_transitions(self)  # rclpy would end the process on one
         refuse_unknown_parameter_types(self)  # likewise on a ParameterValue.type it does not know
+        refuse_negative_clock(self)  # and on a /clock before 1970 with use_sim_time
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))
         refuse_unknown_parameters(self)  # a misspelt name in the params file must not pass unseen
