@@ -3,6 +3,7 @@ hung it or let a wrong command out. Each test fails on the code before its fix."
 
 from __future__ import annotations
 
+import json
 import signal
 
 import pytest
@@ -10,8 +11,10 @@ from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
 from rcl_interfaces.srv import GetParameters, SetParametersAtomically
 from rclpy.parameter import parameter_value_to_python
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from ros_helpers import PARAMS_FILE, Rig, assert_running, set_parameters, wait_for_log
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.closed_loop import node_command, start_process, stop_process
@@ -90,3 +93,29 @@ def test_a_negative_clock_is_dropped_and_the_node_keeps_cycling_on_the_last_time
     rig.feed_until(lambda: len(rig.cycles) >= k + 5, 30.0, "cycles on the good /clock after the bad one")
     assert rig.cycles[-1]["status"] == "driving", rig.evidence()
     assert_running(ctrl)
+
+
+def test_an_array_parameter_set_live_is_published_in_the_config_and_the_node_keeps_driving(launch, client):
+    """rclpy hands a DOUBLE_ARRAY set over the parameter service (``ros2 param set ... uge.process_noise
+    "[0.3, 0.3, 0.02]"``) to the node as an array.array, which ``~/config``'s JSON could not
+    encode: the next cycle raised TypeError out of the executor before publishing its command,
+    and the controller process ended (from a params file or ``-p`` the value is a list, so
+    startup was fine)."""
+    ctrl = launch("controller", params_file=PARAMS_FILE, goal_x=5.0, goal_y=0.0, goal_enabled=True)
+    rig = Rig(client)
+    configs = []
+    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    client.node.create_subscription(String, f"{NODE}/config", lambda m: configs.append(json.loads(m.data)), latched)
+    rig.wait_connected()
+    rig.wait_driving()
+    noise = ParameterMsg(name="uge.process_noise", value=ParameterValue(
+        type=ParameterType.PARAMETER_DOUBLE_ARRAY, double_array_value=[0.3, 0.3, 0.02]))
+    assert set_parameters(client, NODE, [noise])[0].successful
+    rig.feed_until(lambda: (configs and configs[-1]["values"]["uge.process_noise"] == [0.3, 0.3, 0.02])
+                   or ctrl.poll() is not None, 30.0, "the new value in ~/config")
+    assert_running(ctrl)
+    k = len(rig.cycles)
+    rig.feed_until(lambda: len(rig.cycles) >= k + 5, 30.0, "cycles after the change")
+    assert rig.status() == "driving", rig.evidence()
+    assert_running(ctrl)
+    assert "Traceback" not in ctrl.log.read_text()

@@ -329,6 +329,10 @@ def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
 
 
 def config_json(values: dict[str, Any], applied_ns: int) -> str:
-    """The node's parameter values as it applies them (``~/config``), for faithful replay."""
-    return json.dumps({"applied_ns": applied_ns, "values": {k: list(v) if isinstance(v, tuple) else v
-                                                             for k, v in values.items()}}, sort_keys=True)
+    """The node's parameter values as it applies them (``~/config``), for faithful replay. An
+    array is a tuple (defaults), a list (params file, ``-p``) or an ``array.array`` (rclpy's type
+    for one set over the parameter service, which json cannot encode: the cycle raised)."""
+    def plain(v: Any) -> Any:
+        return list(v) if isinstance(v, (tuple, list, array.array)) else v
+
+    return json.dumps({"applied_ns": applied_ns, "values": {k: plain(v) for k, v in values.items()}}, sort_keys=True)
