@@ -21,6 +21,10 @@ import numpy as np
 
 QUATERNION_TOLERANCE = 1e-2  # | |q| - 1 | above this is refused, below it q is normalised
 MAX_TILT = math.radians(2.0)  # scan plane tilt (rad) still treated as horizontal
+# The farthest a LiDAR may sit from the base frame origin along x or y (m): the range of the
+# lidar_offset / lidar_y parameters. A TF mount beyond it is no mount on the truck (a URDF in
+# millimetres puts a LiDAR 0.25 m ahead 250 m ahead: all it sees fused outside the local map).
+MAX_MOUNT_OFFSET = 10.0
 
 
 class FrameError(ValueError):
@@ -138,7 +142,8 @@ def planar_mount(transform: Transform, max_tilt: float = MAX_TILT) -> PlanarMoun
 def lidar_mount(tree: "TransformTree", base_frame: str, laser_frame: str) -> tuple[PlanarMount | None, str, bool]:
     """The LiDAR's planar mount in ``base_frame`` from the tree: (mount, "", False); (None, why,
     False) when the tree has no transform for it (the lidar_* parameters stand in); (None, why,
-    True) when it has one that cannot be used, a tilted scan plane. Such scans are refused: the
+    True) when it has one that cannot be used: a tilted scan plane, or farther from the base than
+    ``MAX_MOUNT_OFFSET`` (a 250 m mount fused a wall 3 m ahead outside the map). Such scans are refused: the
     parameters would fuse them from where TF says the LiDAR is not (a rear LiDAR facing back,
     pitched 3 deg, was fused as a forward one: the wall behind mapped ahead). Node and replay."""
     if not laser_frame:
@@ -148,9 +153,13 @@ def lidar_mount(tree: "TransformTree", base_frame: str, laser_frame: str) -> tup
     except FrameError as exc:
         return None, str(exc), False
     try:
-        return planar_mount(transform), "", False
+        mount = planar_mount(transform)
     except FrameError as exc:
         return None, str(exc), True
+    if max(abs(mount.x), abs(mount.y)) > MAX_MOUNT_OFFSET:
+        return None, (f"LiDAR at x={mount.x:g} y={mount.y:g} m from {base_frame!r}, more than {MAX_MOUNT_OFFSET:g} m "
+                      f"(the lidar_offset / lidar_y range): not on the truck (a URDF in millimetres?)"), True
+    return mount, "", False
 
 
 def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,

@@ -28,7 +28,7 @@ from .controllers import Controller, Plan, SamplerConfig, make_config, make_cont
 from .cost import CostConfig, CostInputs, GoalDistanceTerm
 from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
-from .frames import PlanarMount
+from .frames import MAX_MOUNT_OFFSET, PlanarMount
 from .goal import GOAL_IN_OBSTACLE, GOAL_OK, GOAL_OUTSIDE, NEW, SAME, GoalState, goal_status  # noqa: F401
 from .input_gate import STALE_ODOM, STALE_SCAN, WAITING, GateConfig, InputGate, Scan  # noqa: F401
 from .local_map import LocalMapConfig, RollingCostmap
@@ -63,11 +63,11 @@ class NavigatorConfig:
         "predict the pose from the odometry stamp to the cycle time"))
     lidar_offset: float = field(default=0.25, metadata=param(
         "LiDAR ahead of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
-        range=(-10.0, 10.0)))
+        range=(-MAX_MOUNT_OFFSET, MAX_MOUNT_OFFSET)))
     # The rest of the LiDAR mount (the fallback when no TF is published; see frames.PlanarMount).
     lidar_y: float = field(default=0.0, metadata=param(
         "LiDAR left of the rear axle (m); used only while TF gives no valid base -> laser", unit="m",
-        range=(-10.0, 10.0)))
+        range=(-MAX_MOUNT_OFFSET, MAX_MOUNT_OFFSET)))
     lidar_yaw: float = field(default=0.0, metadata=param(
         "LiDAR heading in the base frame (rad); used only while TF gives no valid base -> laser", unit="rad",
         range=(-6.3, 6.3)))
