@@ -62,3 +62,21 @@ def test_the_scans_of_a_mount_250_m_away_are_refused_and_the_wall_ahead_is_not_d
         out = nav.cycle(t + 10 * MS)
         assert out.status in (WAITING, STALE_SCAN) and out.command[0] == 0.0, out.status
     assert nav.dropped_scans == 10
+
+
+# -- the same bound for the odometry of another vehicle frame ----------------------------------------
+def test_odometry_of_a_vehicle_frame_farther_than_the_bound_is_not_moved_to_the_base_but_refused():
+    """An odometry whose child_frame_id is the IMU, with TF base_link -> imu_link from a URDF in
+    millimetres (100 for 0.1 m): the base pose was put 100 m behind the truck, so a goal 5 m
+    ahead lay 105 m ahead; in-process the truck drove past it at 4 m/s and turned about chasing
+    it (6 s, never reached). Now base_pose_through refuses it with the reason (the node counts it in
+    odom_refused and stops on stale odometry, replay notes it)."""
+    from uge_mpc_ros.frames import base_pose_through
+
+    tree = TransformTree()
+    tree.set("base_link", "imu_link", (100.0, 0.0, 100.0), quaternion_of(), static=True)
+    pose, why = base_pose_through(tree, "imu_link", "base_link", np.array([0.1, 0.0, 0.0]))
+    assert pose is None and f"more than {MAX_MOUNT_OFFSET:g} m" in why and "millimetres" in why
+    tree.set("base_link", "imu", (0.1, 0.0, 0.1), quaternion_of(), static=True)
+    pose, why = base_pose_through(tree, "imu", "base_link", np.array([0.1, 0.0, 0.0]))
+    assert why == "" and pose.tolist() == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)

@@ -167,13 +167,18 @@ def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,
     """The planar pose of ``base_frame`` from the pose (x, y, yaw) of ``child_frame``, another
     frame of the vehicle (an odometry whose child_frame_id is, e.g., base_footprint or the IMU),
     through the tree's latest base <-> child transform; (None, why) when the tree cannot give
-    it. The node and the bag replay both convert through this, so replay matches the vehicle."""
+    it (also when the frames are farther apart than ``MAX_MOUNT_OFFSET``: a URDF in millimetres put
+    the base 100 m behind the truck). The node and the bag replay both convert through this, so
+    replay matches the vehicle."""
     try:
         offset = planar_mount(tree.lookup(child_frame, base_frame))  # the base, seen from the child
     except FrameError as exc:
         return None, str(exc)
     if offset.mirrored:
         return None, f"{child_frame!r} is upside down relative to {base_frame!r}"
+    if max(abs(offset.x), abs(offset.y)) > MAX_MOUNT_OFFSET:  # as for a LiDAR mount: not a frame on the truck
+        return None, (f"{child_frame!r} is x={offset.x:g} y={offset.y:g} m from {base_frame!r}, more than "
+                      f"{MAX_MOUNT_OFFSET:g} m: not a frame on the truck (a URDF in millimetres?)")
     x, y, th = (float(v) for v in pose)
     c, s = math.cos(th), math.sin(th)
     return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""
