@@ -12,9 +12,11 @@ from rcl_interfaces.msg import ParameterType, ParameterValue
 from rcl_interfaces.srv import GetParameters, SetParametersAtomically
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from ros_helpers import PARAMS_FILE, Rig, assert_running, set_parameters, wait_for_log
+from lifecycle_msgs.msg import Transition
+from ros_helpers import PARAMS_FILE, Rig, assert_running, change_state, set_parameters, wait_for_log
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
+from std_srvs.srv import SetBool
 
 from uge_mpc_ros.ros import dds_env
 from uge_mpc_ros.ros.closed_loop import node_command, start_process, stop_process
@@ -119,3 +121,35 @@ def test_an_array_parameter_set_live_is_published_in_the_config_and_the_node_kee
     assert rig.status() == "driving", rig.evidence()
     assert_running(ctrl)
     assert "Traceback" not in ctrl.log.read_text()
+
+
+@pytest.mark.parametrize("end", ["deactivate", "sigint"])
+def test_the_last_command_is_zero_when_the_node_stops_during_an_e_stop_ramp(launch, client, end):
+    """The e-stop brakes at emergency_decel through the command stage: non-zero commands for a
+    few cycles. Deactivate and SIGINT each send one last command and no more, but that command
+    was the e-stop's next ramp step: at 4 m/s with emergency_decel 8 the
+    last /drive said 2.4 m/s (in-process), and a drive that holds its setpoint kept going. (Here
+    emergency_decel 0.5 m/s^2, so the ramp lasts seconds and the stop surely lands inside it.)"""
+    ctrl = launch("controller", params_file=PARAMS_FILE, goal_x=60.0, goal_y=0.0, goal_enabled=True,
+                  **{"vehicle.max_decel": 0.5, "vehicle.emergency_decel": 0.5})
+    rig = Rig(client)
+    rig.good_scan = lambda: rig.cv.scan_msg(rig.np.full(rig.lidar.num_beams, rig.np.inf), rig.lidar, rig.now())
+    rig.wait_connected()
+    rig.feed_until(lambda: rig.drives and rig.drives[-1].drive.speed > 2.0, 40.0, "a command above 2 m/s")
+    enable = client.node.create_client(SetBool, f"{NODE}/enable")
+    assert client.call(enable, SetBool.Request(data=False)).success
+    rig.feed_until(lambda: rig.status() == "e_stop", 20.0, "the e-stop cycles")
+    assert rig.drives[-1].drive.speed > 1.0  # still braking down the ramp
+    if end == "deactivate":
+        assert change_state(client, NODE, Transition.TRANSITION_DEACTIVATE)
+        wait_for_log(ctrl, "inactive: zero command sent")
+    else:
+        ctrl.send_signal(signal.SIGINT)
+        assert ctrl.wait(20.0) == 0
+    n = len(rig.summaries)
+    rig.feed_until(lambda: len(rig.summaries) >= n + 2 or (ctrl.poll() is not None and len(rig.summaries) >= n),
+                   20.0, "time for the last commands to arrive")
+    client.spin_for(0.5)  # reliable depth-1 commands already sent: let the last one be taken
+    last = rig.drives[-1]
+    assert last.drive.speed == 0.0 and rig.twists[-1].linear.x == 0.0, (end, last.drive)
+    assert last.drive.acceleration == 0.5  # still braking at the e-stop's emergency_decel

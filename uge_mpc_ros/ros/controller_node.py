@@ -257,7 +257,7 @@ class ControllerNode(LifecycleNode):
             self.cycle_timer.cancel()
             self.destroy_timer(self.cycle_timer)
             self.cycle_timer = None
-        self._publish_command(self._held_stop(), self.get_clock().now().nanoseconds)
+        self._publish_command(self._held_stop(), self.get_clock().now().nanoseconds, last=True)
         self._last_level, self._last_message = WARN, "inactive"
 
     def _drop_navigator(self) -> None:
@@ -585,16 +585,21 @@ class ControllerNode(LifecycleNode):
 
     def _publish_command(self, command: np.ndarray, now: int, from_cycle: bool = False,
                          limits: tuple[float, float] | None = None, shaped_estop: bool = False,
-                         in_effect: np.ndarray | None = None) -> None:
+                         in_effect: np.ndarray | None = None, last: bool = False) -> None:
         """Publish on cmd_vel and drive. Cycle commands come shaped by the navigator's command stage
         (rate limits); a zero sent from anywhere else (deactivate, watchdog, shutdown) carries
-        max_decel in drive.acceleration, so the drive knows how hard it may brake."""
+        max_decel in drive.acceleration, so the drive knows how hard it may brake. ``last``: no
+        command follows (deactivate, shutdown, error): it stays zero under an e-stop too."""
         vehicle = (self.navigator.settings.vehicle if self.navigator is not None
                    else SETTINGS_DEFAULT_VEHICLE)
         accel, steer_rate = limits if limits is not None else (vehicle.max_decel, vehicle.max_steer_rate)
         if self.estop.active and not shaped_estop:
             # also covers a cycle that started before the stop arrived: brake at emergency_decel
-            command, accel, steer_rate = self._estop_command()
+            ramp, accel, steer_rate = self._estop_command()
+            # the e-stop's ramp (non-zero for a few cycles) relies on the cycles that follow; a
+            # drive holding a last one kept driving (2.4 m/s after an e-stop at 4 m/s), so the
+            # last command is the zero, braked at emergency_decel
+            command = command if last else ramp
         with self._cmd_lock:
             outside = self._sent_outside_cycle if from_cycle else None
             if outside is not None:
@@ -700,7 +705,7 @@ class ControllerNode(LifecycleNode):
         """Last words on SIGINT / SIGTERM: a zero command, so the vehicle does not keep the last one."""
         self.active = False
         self.safety.stop()
-        self._publish_command(self._held_stop(), self.get_clock().now().nanoseconds)
+        self._publish_command(self._held_stop(), self.get_clock().now().nanoseconds, last=True)
         for pub in (self.cmd_pub, self.drive_pub):  # delivered before the writers go away
             pub.wait_for_all_acked(Duration(seconds=1.0))
         nav = self.navigator
