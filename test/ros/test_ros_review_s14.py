@@ -60,8 +60,8 @@ def test_a_parameter_of_an_unknown_type_is_refused_and_the_node_keeps_running(la
 
 
 def test_cmd_watchdog_survives_a_parameter_of_an_unknown_type(domain_id, client, tmp_path):
-    """The same request to the stall watchdog between controller and drive: it ended too, and
-    the drive then held the last command unwatched."""
+    """The same request to the stall watchdog between controller and drive: it ended too (a zero
+    on its way out), and the controller's commands then reached no drive."""
     log = tmp_path / "cmd_watchdog.log"
     proc = start_process(node_command("uge_mpc_ros.ros.cmd_watchdog", None, {}), dds_env.child_env(domain_id), log)
     proc.log = log
@@ -79,7 +79,7 @@ def test_a_negative_clock_is_dropped_and_the_node_keeps_cycling_on_the_last_time
     """builtin_interfaces/Time.sec is an int32: a /clock at sec -1 (a simulator or bag tool that
     subtracts an offset) went to rclpy's ``Time.from_msg`` in its TimeSource, whose ValueError
     ("Seconds value must not be negative") left the executor: with use_sim_time the controller
-    process ended, the drive kept its last command."""
+    process ended (run_node's clean-up sent a zero on the way out)."""
     ctrl = launch("controller", params_file=PARAMS_FILE, use_sim_time=True, goal_x=5.0, goal_y=0.0, goal_enabled=True)
     rig = Rig(client, sim_clock=True)
     rig.wait_connected()

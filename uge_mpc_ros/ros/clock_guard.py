@@ -4,7 +4,7 @@
 (rclpy/time_source.py, Jazzy) hands every ``/clock`` message to ``Time.from_msg``, which raises
 ValueError ("Seconds value must not be negative") for ``sec < 0``; raised out of the executor, it
 ends a node that runs on ``use_sim_time`` (a simulator or bag tool that subtracts an offset is
-enough), and the drive keeps its last command. Such a message is dropped with a warning: the ROS
+enough; its clean-up sends a zero, then nothing controls the truck). Such a message is dropped with a warning: the ROS
 clock keeps its last time (the node's steady-clock watchdog stops the vehicle if no good
 ``/clock`` follows).
 """
