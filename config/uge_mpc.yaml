@@ -43,6 +43,12 @@
     recovery_time: 2.0       # s per attempt
     recovery_speed: 0.5      # m/s backwards
     recovery_attempts: 4     # per goal, then "stuck"
+    # Session 14: the escape may also back up on full lock (the reverse leg of a K-turn) and
+    # takes the free way back whose end faces the goal best (recovery.escape_commands). UGE-MPC,
+    # training worlds, demo timing, ROS-free, fresh seeds 3-9 (84 runs): 59 -> 76 arrivals
+    # (0 lost / 17 gained, exact McNemar p = 1.5e-5); seeds 0-2: 32 -> 34
+    # (docs/algorithms-notes.md, "Steered escape").
+    recovery_steer: true
     uge:
       num_particles: 6
       iterations: 8
