@@ -97,8 +97,9 @@
       # turn into looked open, and the plan drove to its mouth and stood there (generated training
       # worlds). Cells within 0.4 m of an obstacle are walls to the search (not to collisions), so
       # gaps under 1.37 m close; with monitor_margin 0.1 below, UGE-MPC on the training worlds with
-      # the demo's timing: 25 -> 32 of 36 arrivals (docs/algorithms-notes.md, "Clearance of the
-      # search"; the check on the test worlds, every method, in docs/results.md, first section).
+      # the demo's timing: 25 -> 32 of 36 arrivals on seeds 0-2, the seeds it was chosen on; on
+      # fresh seeds 3-9 it is level with session 12's file (59 against 61 of 84, p = 0.84:
+      # docs/results.md, "Fresh seeds"), as on the test worlds (docs/results.md).
       geodesic_clearance: 0.4  # m
       # Braking clearance in the planner, off: on the training worlds 100 / 1000 cut the collision
       # monitor's stops (58 -> 42 / 29 in 12 runs) and the arrivals (11/12 -> 8/12); the monitor
