@@ -29,6 +29,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind7 ...   # the seventh round (session 11)
     .venv/bin/python tools/mutation_blind.py --list blind8 ...   # the eighth round (session 12)
     .venv/bin/python tools/mutation_blind.py --list blind9 ...   # the ninth round (session 13)
+    .venv/bin/python tools/mutation_blind.py --list blind10 ...  # the tenth round (session 14)
 """
 
 from __future__ import annotations
@@ -69,7 +70,8 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the eighth round (session 12): core and navigator path, written blind by a helper
          "blind8": ("mutants_blind8", "mutation_blind8.json"),
          # the ninth round (session 13): core and navigator path, written blind by a helper
-         "blind9": ("mutants_blind9", "mutation_blind9.json")}
+         "blind9": ("mutants_blind9", "mutation_blind9.json"),
+         "blind10": ("mutants_blind10", "mutation_blind10.json")}
 LIST_NAME = "blind"
 
 
