@@ -153,3 +153,37 @@ def test_the_last_command_is_zero_when_the_node_stops_during_an_e_stop_ramp(laun
     last = rig.drives[-1]
     assert last.drive.speed == 0.0 and rig.twists[-1].linear.x == 0.0, (end, last.drive)
     assert last.drive.acceleration == 0.5  # still braking at the e-stop's emergency_decel
+
+
+@pytest.mark.parametrize("node_class, bad", [("fake_lidar", "plant.limit_scale:='x'"), ("cmd_watchdog", "timeout:='x'")])
+def test_a_node_whose_constructor_fails_is_freed_at_once(domain_id, node_class, bad):
+    """The guards' wrappers hold the logger, not the node: holding the node put it in a cycle
+    with its own services, so a node whose constructor raised stayed alive, and rclpy spun at
+    interpreter exit destroying such nodes (tools/fake_lidar_param_snapshot.py, which builds one
+    per refused probe, never ended: the snapshot test timed out in CI)."""
+    import gc
+    import weakref
+
+    import rclpy
+
+    # (not the controller: rclpy's LifecycleNode binds its own services to itself, a cycle of rclpy's)
+    if node_class == "fake_lidar":
+        from uge_mpc_ros.ros.fake_lidar_node import FakeLidarNode as Base
+    else:
+        from uge_mpc_ros.ros.cmd_watchdog import CmdWatchdog as Base
+    refs: list = []
+
+    class Probe(Base):
+        def __init__(self) -> None:
+            refs.append(weakref.ref(self))
+            super().__init__()
+
+    gc.disable()  # only reference counting may free it
+    rclpy.init(args=["probe", "--ros-args", "-p", bad], domain_id=domain_id)
+    try:
+        with pytest.raises(Exception, match="(?i)type"):
+            Probe()
+        assert refs and refs[0]() is None, "the node outlived its failed constructor"
+    finally:
+        gc.enable()
+        rclpy.shutdown()

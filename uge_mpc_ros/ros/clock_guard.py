@@ -19,10 +19,11 @@ def refuse_negative_clock(node: Node) -> None:
     and any created later (``use_sim_time`` set at run time)."""
     source = node._time_source  # rclpy keeps the time source and its subscription to itself
     handle = source.clock_callback
+    logger = node.get_logger()  # not the node: see parameter_guard (no cycle through the node)
 
     def guarded(msg) -> None:
         if msg.clock.sec < 0:
-            node.get_logger().warning(f"/clock refused: time {msg.clock.sec} s {msg.clock.nanosec} ns is negative; "
+            logger.warning(f"/clock refused: time {msg.clock.sec} s {msg.clock.nanosec} ns is negative; "
                                       f"the ROS clock stays at its last time", throttle_duration_sec=2.0)
             return
         handle(msg)

@@ -19,13 +19,14 @@ def refuse_unavailable_transitions(node: LifecycleNode) -> None:
     # rclpy keeps the service and the state machine private; nothing public replaces either.
     service = node._service_change_state
     handle = service.callback
+    machine, logger = node._state_machine, node.get_logger()  # not the node (see parameter_guard)
 
     def guarded(request, response):
         if not request.transition.label:
-            offered = {t[0] for t in node._state_machine.available_transitions}
+            offered = {t[0] for t in machine.available_transitions}
             if request.transition.id not in offered:
-                state = node._state_machine.current_state[1]
-                node.get_logger().warning(
+                state = machine.current_state[1]
+                logger.warning(
                     f"refused transition {request.transition.id}: not offered in state {state}"
                     f" (offered: {sorted(offered)})")
                 response.success = False

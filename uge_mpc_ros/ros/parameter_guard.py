@@ -29,25 +29,29 @@ def refuse_unknown_parameter_types(node: Node) -> None:
     """Wrap ``node``'s ``~/set_parameters`` and ``~/set_parameters_atomically`` callbacks: an entry
     of an unknown type is refused (logged, successful=false, nothing else of an atomic request
     set); the other entries of a ``set_parameters`` request are set one by one, as rclpy does."""
+    # The wrappers hold the logger, never the node: a node in a cycle with its own services is not
+    # freed when a constructor fails, and rclpy then spins at exit destroying it (rclpy's own
+    # ParameterService holds its node by weakref for the same reason).
+    logger = node.get_logger()
     for service in node.services:  # rclpy keeps the parameter services' handles to itself
         if service.srv_type is SetParameters:
-            service.callback = _guard_each(node, service.callback)
+            service.callback = _guard_each(logger, service.callback)
         elif service.srv_type is SetParametersAtomically:
-            service.callback = _guard_all(node, service.callback)
+            service.callback = _guard_all(logger, service.callback)
 
 
-def _warn(node: Node, refusal: SetParametersResult) -> None:
-    node.get_logger().warning(f"parameter refused: {refusal.reason}", throttle_duration_sec=2.0)
+def _warn(logger, refusal: SetParametersResult) -> None:
+    logger.warning(f"parameter refused: {refusal.reason}", throttle_duration_sec=2.0)
 
 
-def _guard_each(node: Node, handle):
+def _guard_each(logger, handle):
     def guarded(request: SetParameters.Request, response: SetParameters.Response) -> SetParameters.Response:
         if all(_refusal(p) is None for p in request.parameters):
             return handle(request, response)
         for param in request.parameters:
             refusal = _refusal(param)
             if refusal is not None:
-                _warn(node, refusal)
+                _warn(logger, refusal)
                 response.results.append(refusal)
             else:  # one entry at a time, as rclpy's own loop sets them
                 one = handle(SetParameters.Request(parameters=[param]), SetParameters.Response())
@@ -56,13 +60,13 @@ def _guard_each(node: Node, handle):
     return guarded
 
 
-def _guard_all(node: Node, handle):
+def _guard_all(logger, handle):
     def guarded(request: SetParametersAtomically.Request,
                 response: SetParametersAtomically.Response) -> SetParametersAtomically.Response:
         for param in request.parameters:
             refusal = _refusal(param)
             if refusal is not None:
-                _warn(node, refusal)
+                _warn(logger, refusal)
                 response.result = refusal
                 return response
         return handle(request, response)
