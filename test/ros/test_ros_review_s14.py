@@ -158,9 +158,9 @@ def test_the_last_command_is_zero_when_the_node_stops_during_an_e_stop_ramp(laun
 @pytest.mark.parametrize("node_class, bad", [("fake_lidar", "plant.limit_scale:='x'"), ("cmd_watchdog", "timeout:='x'")])
 def test_a_node_whose_constructor_fails_is_freed_at_once(domain_id, node_class, bad):
     """The guards' wrappers hold the logger, not the node: holding the node put it in a cycle
-    with its own services, so a node whose constructor raised stayed alive, and rclpy spun at
-    interpreter exit destroying such nodes (tools/fake_lidar_param_snapshot.py, which builds one
-    per refused probe, never ended: the snapshot test timed out in CI)."""
+    with its own services, so a node whose constructor raised stayed alive, and a process that
+    had built such nodes did not end (tools/fake_lidar_param_snapshot.py, which builds one per
+    refused probe, ran at 100 % CPU after its last probe: the snapshot test timed out in CI)."""
     import gc
     import weakref
 

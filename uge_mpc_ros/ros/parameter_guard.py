@@ -30,8 +30,8 @@ def refuse_unknown_parameter_types(node: Node) -> None:
     of an unknown type is refused (logged, successful=false, nothing else of an atomic request
     set); the other entries of a ``set_parameters`` request are set one by one, as rclpy does."""
     # The wrappers hold the logger, never the node: a node in a cycle with its own services is not
-    # freed when a constructor fails, and rclpy then spins at exit destroying it (rclpy's own
-    # ParameterService holds its node by weakref for the same reason).
+    # freed when its constructor fails, and a process that built such nodes did not end
+    # (rclpy's own ParameterService holds its node by weakref).
     logger = node.get_logger()
     for service in node.services:  # rclpy keeps the parameter services' handles to itself
         if service.srv_type is SetParameters:
