@@ -77,3 +77,9 @@ def test_a_service_that_never_answers_gives_none_after_the_timeout():
     assert first_answer(service.send, service.spin, timeout=7.0, resend_after=2.0, clock=service.clock) is None
     assert 7.0 <= service.now <= 7.2
     assert len(service.sent) == 4  # at 0, 2, 4 and 6 s
+
+
+def test_resend_after_infinity_sends_once():
+    service = FakeService(lost=10**6)
+    assert first_answer(service.send, service.spin, timeout=5.0, resend_after=float("inf"), clock=service.clock) is None
+    assert len(service.sent) == 1

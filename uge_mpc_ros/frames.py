@@ -139,6 +139,15 @@ def planar_mount(transform: Transform, max_tilt: float = MAX_TILT) -> PlanarMoun
     return PlanarMount(float(transform.translation[0]), float(transform.translation[1]), yaw, mirrored=up < 0)
 
 
+def _off_the_truck(mount: PlanarMount, what: str, base_frame: str) -> str:
+    """Why ``mount`` (a frame's planar pose in ``base_frame``) is no frame on the truck, or "":
+    farther than ``MAX_MOUNT_OFFSET`` along x or y (the lidar_offset / lidar_y range)."""
+    if max(abs(mount.x), abs(mount.y)) <= MAX_MOUNT_OFFSET:
+        return ""
+    return (f"{what} at x={mount.x:g} y={mount.y:g} m from {base_frame!r}, more than {MAX_MOUNT_OFFSET:g} m "
+            f"(the lidar_offset / lidar_y range): not a frame on the truck (a URDF in millimetres?)")
+
+
 def lidar_mount(tree: "TransformTree", base_frame: str, laser_frame: str) -> tuple[PlanarMount | None, str, bool]:
     """The LiDAR's planar mount in ``base_frame`` from the tree: (mount, "", False); (None, why,
     False) when the tree has no transform for it (the lidar_* parameters stand in); (None, why,
@@ -156,10 +165,8 @@ def lidar_mount(tree: "TransformTree", base_frame: str, laser_frame: str) -> tup
         mount = planar_mount(transform)
     except FrameError as exc:
         return None, str(exc), True
-    if max(abs(mount.x), abs(mount.y)) > MAX_MOUNT_OFFSET:
-        return None, (f"LiDAR at x={mount.x:g} y={mount.y:g} m from {base_frame!r}, more than {MAX_MOUNT_OFFSET:g} m "
-                      f"(the lidar_offset / lidar_y range): not on the truck (a URDF in millimetres?)"), True
-    return mount, "", False
+    far = _off_the_truck(mount, "LiDAR", base_frame)
+    return (None, far, True) if far else (mount, "", False)
 
 
 def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,
@@ -176,9 +183,9 @@ def base_pose_through(tree: "TransformTree", child_frame: str, base_frame: str,
         return None, str(exc)
     if offset.mirrored:
         return None, f"{child_frame!r} is upside down relative to {base_frame!r}"
-    if max(abs(offset.x), abs(offset.y)) > MAX_MOUNT_OFFSET:  # as for a LiDAR mount: not a frame on the truck
-        return None, (f"{child_frame!r} is x={offset.x:g} y={offset.y:g} m from {base_frame!r}, more than "
-                      f"{MAX_MOUNT_OFFSET:g} m: not a frame on the truck (a URDF in millimetres?)")
+    far = _off_the_truck(offset, repr(child_frame), base_frame)
+    if far:
+        return None, far
     x, y, th = (float(v) for v in pose)
     c, s = math.cos(th), math.sin(th)
     return np.array([x + c * offset.x - s * offset.y, y + s * offset.x + c * offset.y, th + offset.yaw]), ""

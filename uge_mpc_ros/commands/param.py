@@ -7,6 +7,7 @@ metadata: no node, no DDS."""
 from __future__ import annotations
 
 import argparse
+import math
 import os
 
 
@@ -36,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     from rclpy.signals import SignalHandlerOptions
 
     from ..ros import dds_env
-    from ..ros.service_call import first_answer
+    from ..ros.service_call import RESEND_AFTER, first_answer
 
     if args.verb != "list" and not args.name:
         raise ValueError(f"param {args.verb} needs a parameter name")
@@ -48,18 +49,14 @@ def run(args: argparse.Namespace) -> int:
     node = rclpy.create_node("uge_mpc_param_client")
     client = AsyncParameterClient(node, args.node.lstrip("/"))
 
-    def call(send):
-        """The answer to ``send()`` (an idempotent request, resent if an answer is lost)."""
-        answer = first_answer(send, lambda seconds: rclpy.spin_once(node, timeout_sec=seconds), args.timeout)
+    def call(send, resend_after: float = RESEND_AFTER):
+        """The answer to ``send()``, resent after ``resend_after`` s without one (an idempotent
+        request; math.inf: sent once)."""
+        answer = first_answer(send, lambda seconds: rclpy.spin_once(node, timeout_sec=seconds), args.timeout,
+                              resend_after)
         if answer is None:
             raise OSError(f"no answer from {args.node} within {args.timeout:g} s")
         return answer
-
-    def call_once(future):
-        rclpy.spin_until_future_complete(node, future, timeout_sec=args.timeout)
-        if not future.done():
-            raise OSError(f"no answer from {args.node} within {args.timeout:g} s")
-        return future.result()
 
     try:
         if not client.wait_for_services(timeout_sec=args.timeout):
@@ -88,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
         if descriptor.type == ParameterType.PARAMETER_DOUBLE and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
         call(lambda: client.set_parameters([]))  # a harmless probe: a set is sent once
-        result = call_once(client.set_parameters([Parameter(args.name, value=value)])).results[0]
+        result = call(lambda: client.set_parameters([Parameter(args.name, value=value)]), math.inf).results[0]
         if result.successful:
             print("Set parameter successful")
             return 0
