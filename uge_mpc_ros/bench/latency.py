@@ -8,6 +8,7 @@ is a full ``step`` (rollouts, costmap queries, covariance propagation, separatio
 from __future__ import annotations
 
 import gc
+import math
 import platform
 import time
 from dataclasses import dataclass
@@ -35,6 +36,32 @@ class LatencyConfig:
     warmup: int = 5
     world: str = "mpc_1"
     seed: int = 0
+    # Seconds from the start of one timed step to the start of the next, as the node's control
+    # timer spaces them (0.1 at 10 Hz); 0: back to back. A step that follows an idle gap can take
+    # longer than one that follows another step (caches, idle vCPUs; docs/performance.md).
+    period: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.period) and 0.0 <= self.period <= 10.0):
+            raise ValueError(f"period={self.period!r} must be a number of seconds in [0, 10] (0: back to back)")
+
+
+class Pacer:
+    """Starts each timed step ``period`` seconds after the previous one started (a timer's spacing;
+    a step longer than the period is followed at once). ``period`` 0: no waiting."""
+
+    def __init__(self, period: float, clock=time.perf_counter, sleep=time.sleep) -> None:
+        self.period, self.clock, self.sleep = period, clock, sleep
+        self._next: float | None = None
+
+    def wait(self) -> None:
+        if self.period <= 0.0:
+            return
+        now = self.clock()
+        if self._next is not None and now < self._next:
+            self.sleep(self._next - now)
+            now = self.clock()
+        self._next = now + self.period
 
 
 def scene(world_name: str) -> tuple[World, list[tuple[np.ndarray, object]]]:
@@ -63,12 +90,14 @@ def time_method(method: str, budget: int, cfg: LatencyConfig, world: World, scen
     goal = world.goals[0]
     samples: list[float] = []
     per_scene = max(1, cfg.repeat // len(scenes))
+    pacer = Pacer(cfg.period)
     for pose, costmap in scenes:
         controller.reset()
         for _ in range(cfg.warmup):
             controller.step(pose, costmap, goal)
         gc.collect()
         for _ in range(per_scene):
+            pacer.wait()
             start = time.perf_counter()
             plan = controller.step(pose, costmap, goal)
             samples.append(time.perf_counter() - start)
@@ -94,7 +123,8 @@ def run_latency(cfg: LatencyConfig, progress=None) -> dict:
 
     return {
         "config": {"methods": list(cfg.methods), "budgets": list(cfg.budgets), "horizon": cfg.horizon,
-                   "repeat": cfg.repeat, "warmup": cfg.warmup, "world": cfg.world, "seed": cfg.seed},
+                   "repeat": cfg.repeat, "warmup": cfg.warmup, "world": cfg.world, "seed": cfg.seed,
+                   "period": cfg.period},
         "machine": machine_description(),
         "numba": kernels.HAVE_NUMBA,
         "threading": threading_description(),
@@ -109,7 +139,8 @@ def horizon_scaling(cfg: LatencyConfig, horizons: tuple[int, ...], budget: int) 
     for method in cfg.methods:
         out[method] = {}
         for horizon in horizons:
-            sub = LatencyConfig(cfg.methods, (budget,), horizon, cfg.repeat, cfg.warmup, cfg.world, cfg.seed)
+            sub = LatencyConfig(cfg.methods, (budget,), horizon, cfg.repeat, cfg.warmup, cfg.world, cfg.seed,
+                                cfg.period)
             out[method][str(horizon)] = time_method(method, budget, sub, world, scenes)["median_ms"]
     return out
 

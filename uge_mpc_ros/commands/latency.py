@@ -35,6 +35,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--repeat", type=int, default=50, help="timed steps per method and budget (default 50)")
     p.add_argument("--warmup", type=int, default=5, help="untimed warm-start steps per scene (default 5)")
     p.add_argument("--world", default="mpc_1", help="world whose LiDAR costmap is the scene (default mpc_1)")
+    p.add_argument("--period", type=float, default=0.0,
+                   help="seconds from one timed step's start to the next, as the node's timer spaces them "
+                        "(0.1 at 10 Hz; default 0: back to back)")
     p.add_argument("--json", type=Path, help="write the figures to this JSON file")
     p.add_argument("--horizon-sweep", type=int_list, help="also time these horizons at the first budget")
     p.add_argument("--plot", type=Path, help="draw step time against budget (and horizon) to this PNG")
@@ -47,14 +50,17 @@ def run(args: argparse.Namespace) -> int:
     if args.repeat < 1 or args.horizon < 2 or args.warmup < 0:
         raise ValueError("--repeat must be >= 1, --horizon >= 2, --warmup >= 0")
     threads = _threads.apply(args)
-    cfg = LatencyConfig(tuple(args.methods), tuple(args.budgets), args.horizon, args.repeat, args.warmup, args.world)
+    cfg = LatencyConfig(tuple(args.methods), tuple(args.budgets), args.horizon, args.repeat, args.warmup, args.world,
+                        period=args.period)
 
     def progress(method: str, budget: int, r: dict) -> None:
         print(f"  {method:<10} {budget:>6}: median {r['median_ms']:.2f} ms", flush=True)
 
     report = run_latency(cfg, progress)
     report["config"]["threads"] = threads
-    print(f"one control step, {cfg.horizon} steps horizon, {threads} kernel thread(s), {report['machine']['cpu']}")
+    spacing = f"started every {cfg.period:g} s" if cfg.period else "back to back"
+    print(f"one control step, {cfg.horizon} steps horizon, {threads} kernel thread(s), {spacing}, "
+          f"{report['machine']['cpu']}")
     print(format_table(report))
     if args.horizon_sweep:
         budget = cfg.budgets[0]
