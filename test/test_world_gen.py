@@ -184,13 +184,14 @@ def test_a_non_empty_out_is_refused_unless_forced(mpc_dir, tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
-@pytest.mark.parametrize("family", ["mpc", "to_cluttered"])
-def test_committed_generated_worlds_rebuild_byte_for_byte_from_their_record(family):
-    """config/worlds/generated: 20 test-set worlds per family, each reproduced by its seed (and so
-    feasible: the generator keeps nothing else)."""
-    folder = resolve_world_path("mpc_1").parent / "generated" / family
+@pytest.mark.parametrize("family, folder_name, first", [("mpc", "mpc", 1000), ("to_cluttered", "to_cluttered", 1000),
+                                                          ("mpc", "mpc_fresh", 3000)])
+def test_committed_generated_worlds_rebuild_byte_for_byte_from_their_record(family, folder_name, first):
+    """config/worlds/generated: 20 test-set worlds per family (and the fresh report-only set),
+    each reproduced by its seed (and so feasible: the generator keeps nothing else)."""
+    folder = resolve_world_path("mpc_1").parent / "generated" / folder_name
     files = sorted(folder.glob("*.yaml"))
-    assert [p.stem for p in files] == [f"gen_{family}_{s}" for s in range(1000, 1020)]
+    assert [p.stem for p in files] == [f"gen_{family}_{s}" for s in range(first, first + 20)]
     for path in files:
         record = world_gen.read_generator(path)
         p = record["params"]
