@@ -40,15 +40,23 @@ class VehicleConfig:
     # Actuator limits of the ESC and steering servo (see actuator.py). Defaults: a 1/5-scale
     # truck reaches 4 m/s in ~1.3 s and brakes from it in 1 s on tarmac; a standard servo turns
     # lock to lock (60 deg) in ~0.35 s, derated to 3 rad/s for the load of the front axle.
+    # Lower bounds (session 15): the collision monitor's stopping path has v / (max_decel x dt)
+    # states per command (command_stage.StoppingRule; the planner's monitor term rolls one out for
+    # its samples), so 0.001 m/s^2 made 160,000 from 4 m/s and cycles of 0.3-0.5 s with the vehicle
+    # file (period 0.1 s); at 0.5 m/s^2 the median cycle is that of 4 m/s^2 (37 vs 36 ms). A truck that cannot brake at 0.5 m/s^2 needs 16 m from 4 m/s, past the 10 m
+    # the local map sees ahead: not a vehicle this controller can keep safe. The e-stop's brake
+    # is never softer (>= max_decel). A truck below 0.1 m/s^2 of drive takes 40 s to 4 m/s and
+    # moves 0.8 m in a 4 s plan; a servo below 0.1 rad/s takes 10 s lock to lock: neither is a
+    # vehicle this controller serves (nothing in a cycle grows with their inverse).
     max_accel: float = field(default=3.0, metadata=param(
-        "ESC: largest speed increase (m/s^2); every plan and command obeys it", unit="m/s^2", range=(0.001, 100.0)))
+        "ESC: largest speed increase (m/s^2); every plan and command obeys it", unit="m/s^2", range=(0.1, 100.0)))
     max_decel: float = field(default=4.0, metadata=param(
-        "ESC: largest speed decrease of ordinary stops and plans (m/s^2)", unit="m/s^2", range=(0.001, 100.0)))
+        "ESC: largest speed decrease of ordinary stops and plans (m/s^2)", unit="m/s^2", range=(0.5, 100.0)))
     max_steer_rate: float = field(default=3.0, metadata=param(
-        "steering servo: largest steering rate (rad/s)", unit="rad/s", range=(0.001, 100.0)))
+        "steering servo: largest steering rate (rad/s)", unit="rad/s", range=(0.1, 100.0)))
     emergency_decel: float = field(default=8.0, metadata=param(
         "braking of the collision monitor and the e-stop only (m/s^2), >= max_decel", unit="m/s^2",
-        range=(0.001, 100.0)))
+        range=(0.5, 100.0)))
     actuator_limits: bool = field(default=True, metadata=param(
         "apply the rate limits (False: the paper's ideal actuator; never on a vehicle)"))
 
