@@ -1,10 +1,16 @@
-"""Answer a parameter of an unknown type on ``~/set_parameters`` with successful=false.
+"""Answer a parameter of an unknown type, or with an empty name, on ``~/set_parameters`` with
+successful=false.
 
 ``rcl_interfaces/ParameterValue.type`` is a uint8 of which 0-9 are defined. rclpy's parameter
 service (``ParameterService._set_parameters_callback`` and ``_set_parameters_atomically_callback``
 in rclpy/parameter_service.py, Jazzy) turns every request entry into ``Parameter.Type(type)``
 without a guard: any other value raises ValueError out of the executor and ends the process (a
 client built against another rcl_interfaces, a bridge or a fuzzer is enough). rclcpp refuses it.
+
+An empty name: rclpy's ``Node._check_undeclared_parameters`` (rclpy/node.py, Jazzy 7.1.6) tests
+``any(<the undeclared names>)``, and ``""`` is falsy, so an undeclared ``""`` passed as declared:
+it was set (successful=true) and listed by ``~/list_parameters`` from then on. rclcpp's
+``NodeParameters::set_parameters_atomically`` refuses it ("parameter name must not be empty").
 """
 
 from __future__ import annotations
@@ -18,7 +24,9 @@ KNOWN_TYPES = frozenset(t.value for t in Parameter.Type)
 
 
 def _refusal(param) -> SetParametersResult | None:
-    """The refusal of a request entry whose type rclpy cannot read, or None."""
+    """The refusal of a request entry whose type rclpy cannot read or whose name is empty, or None."""
+    if not param.name:
+        return SetParametersResult(successful=False, reason="parameter name must not be empty (as rclcpp refuses it)")
     if param.value.type in KNOWN_TYPES:
         return None
     return SetParametersResult(successful=False, reason=f"parameter {param.name!r}: unknown type {param.value.type} "
@@ -27,8 +35,9 @@ def _refusal(param) -> SetParametersResult | None:
 
 def refuse_unknown_parameter_types(node: Node) -> None:
     """Wrap ``node``'s ``~/set_parameters`` and ``~/set_parameters_atomically`` callbacks: an entry
-    of an unknown type is refused (logged, successful=false, nothing else of an atomic request
-    set); the other entries of a ``set_parameters`` request are set one by one, as rclpy does."""
+    of an unknown type or with an empty name is refused (logged, successful=false, nothing else of
+    an atomic request set); the other entries of a ``set_parameters`` request are set one by one,
+    as rclpy does."""
     # The wrappers hold the logger, never the node: a node in a cycle with its own services is not
     # freed when its constructor fails, and a process that built such nodes did not end
     # (rclpy's own ParameterService holds its node by weakref).
