@@ -7,7 +7,8 @@ import pytest
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
 from rcl_interfaces.srv import ListParameters, SetParametersAtomically
-from ros_helpers import assert_running, set_parameters
+from rclpy.lifecycle import TransitionCallbackReturn
+from ros_helpers import assert_running, controller_in_process, set_parameters
 
 pytestmark = pytest.mark.dds
 NODE = "/uge_mpc_node"
@@ -34,3 +35,62 @@ def test_an_empty_parameter_name_is_refused_and_never_listed(launch, client):
     assert "" not in names and "safety_time" in names, names
     assert set_parameters(client, NODE, [double("goal_x", 1.0)])[0].successful  # the service still works
     assert_running(ctrl)
+
+
+# -- 3. an exception in a lifecycle callback ---------------------------------------------------------
+def _raise(*args, **kwargs):
+    raise RuntimeError("numba compile failed")
+
+
+@pytest.mark.parametrize("where", ["configure", "activate"])
+def test_an_exception_in_a_lifecycle_callback_is_logged_and_the_node_ends_unconfigured(
+        domain_id, monkeypatch, capfd, where):
+    """rclpy turns an exception in a transition callback into ERROR without a log line: the
+    transition failed, on_error ran (its own line names no reason) and the vehicle team saw no
+    cause. Now one error line names the callback, the exception and where it was raised; the node
+    ends unconfigured (on_error: zero command, navigator dropped), as rclpy's state machine goes."""
+    from uge_mpc_ros.navigator import Navigator
+    from uge_mpc_ros.ros.node_status import GoalTracker
+
+    monkeypatch.setattr(Navigator if where == "configure" else GoalTracker,
+                        "warm_up" if where == "configure" else "resume", _raise)
+    with controller_in_process(domain_id, ["p", "--ros-args", "-p", "autostart:=false"]) as node:
+        if where == "activate":
+            assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
+        trigger = node.trigger_configure if where == "configure" else node.trigger_activate
+        assert trigger() == TransitionCallbackReturn.ERROR
+        assert node._state_machine.current_state[1] == "unconfigured"  # rclpy has no public accessor
+        assert node.navigator is None and not node.active and node.cycle_timer is None
+        if where == "activate":  # unconfigured, it configures again
+            assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
+    err = capfd.readouterr().err
+    lines = [line for line in err.splitlines() if "numba compile failed" in line]
+    assert len(lines) == 1 and "[ERROR]" in lines[0] and f"on_{where} raised RuntimeError" in lines[0], err
+
+
+def test_an_exception_in_on_error_too_ends_finalized_and_the_process_ends(domain_id, monkeypatch, capfd):
+    """rcl_lifecycle's error processing that fails goes to finalized; the node says so and, as
+    after the shutdown transition, run_node ends the process (``finished``)."""
+    from uge_mpc_ros.navigator import Navigator
+    from uge_mpc_ros.ros.controller_node import ControllerNode
+
+    monkeypatch.setattr(Navigator, "warm_up", _raise)
+    monkeypatch.setattr(ControllerNode, "_stop_cycling", _raise)
+    with controller_in_process(domain_id, ["p", "--ros-args", "-p", "autostart:=false"]) as node:
+        assert node.trigger_configure() == TransitionCallbackReturn.ERROR
+        assert node._state_machine.current_state[1] == "finalized" and node.finished
+    lines = [line for line in capfd.readouterr().err.splitlines() if "numba compile failed" in line]
+    assert len(lines) == 2 and "on_configure raised" in lines[0] and "on_error raised" in lines[1], lines
+    assert "finalized, exiting" in lines[1]
+
+
+def test_an_exception_in_configure_at_startup_is_the_startup_error(domain_id, monkeypatch):
+    """With autostart (the default) the process ended with ``cannot start: configure failed (see
+    the log)``, and the log said nothing more."""
+    from uge_mpc_ros.navigator import Navigator
+    from uge_mpc_ros.ros.runtime import StartupError
+
+    monkeypatch.setattr(Navigator, "warm_up", _raise)
+    with pytest.raises(StartupError, match=r"on_configure raised RuntimeError\('numba compile failed'\)"):
+        with controller_in_process(domain_id, ["p"]):
+            pass

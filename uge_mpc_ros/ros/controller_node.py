@@ -54,7 +54,7 @@ from ..navigator import Cycle, Navigator
 from . import conversions as cv
 from .clock_guard import refuse_negative_clock
 from .footprint import footprint_msg
-from .lifecycle_guard import refuse_unavailable_transitions
+from .lifecycle_guard import logs_exceptions, refuse_unavailable_transitions
 from .parameter_guard import refuse_unknown_parameter_types
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
@@ -113,6 +113,7 @@ class ControllerNode(LifecycleNode):
         self.frame = "odom"
         self.late_cycles = self.watchdog_stops = 0
         self._configure_error = ""
+        self._transition_error = ""  # what a lifecycle callback raised last (logs_exceptions)
         self._config_dirty = True
         self.rate = 0.0
         self._last_start_ns: int | None = None
@@ -162,9 +163,10 @@ class ControllerNode(LifecycleNode):
 
         if self.values["autostart"]:
             if self.trigger_configure() != SUCCESS:
-                raise StartupError(self._configure_error or "configure failed (see the log)")
+                raise StartupError(self._configure_error or self._transition_error
+                                   or "configure failed (see the log)")
             if self.trigger_activate() != SUCCESS:
-                raise StartupError("activate failed (see the log)")
+                raise StartupError(self._transition_error or "activate failed (see the log)")
         self.safety.start()  # after the start-up transitions: it never sees a half-built node
 
     # -- QoS-checked endpoints --------------------------------------------------------------------
@@ -183,6 +185,7 @@ class ControllerNode(LifecycleNode):
                    f"policy; {info.total_count} so far); this side offers/requests {_qos_text(qos)}", every=10.0)
 
     # -- lifecycle --------------------------------------------------------------------------------
+    @logs_exceptions  # rclpy would turn an exception into ERROR without a log line
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         try:
             settings = settings_from_values(self.values)
@@ -211,6 +214,7 @@ class ControllerNode(LifecycleNode):
         self._last_level, self._last_message = WARN, "inactive"
         return SUCCESS
 
+    @logs_exceptions
     def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         rate = self.navigator.settings.navigator.control_rate
         self.rate = rate
@@ -224,6 +228,7 @@ class ControllerNode(LifecycleNode):
                                f"{'simulated (/clock)' if self._sim_time() else 'system'} ROS clock")
         return super().on_activate(state)
 
+    @logs_exceptions
     def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._stop_cycling()
         if self.goals.abort("node deactivated"):
@@ -231,11 +236,13 @@ class ControllerNode(LifecycleNode):
         self.get_logger().info("inactive: zero command sent, cycle timer stopped")
         return super().on_deactivate(state)
 
+    @logs_exceptions
     def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._drop_navigator()
         self.get_logger().info("unconfigured: navigator and subscriptions dropped")
         return super().on_cleanup(state)
 
+    @logs_exceptions
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._stop_cycling()
         if self.goals.abort("node shut down"):
@@ -245,6 +252,7 @@ class ControllerNode(LifecycleNode):
         self.get_logger().info("finalized: exiting")
         return SUCCESS
 
+    @logs_exceptions
     def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
         self._stop_cycling()
         self._drop_navigator()
