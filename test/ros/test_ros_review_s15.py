@@ -3,12 +3,15 @@ swallowed or sent that it should not have. Each test fails on the code before it
 
 from __future__ import annotations
 
+import signal
+
 import pytest
+from lifecycle_msgs.msg import Transition
 from rcl_interfaces.msg import Parameter as ParameterMsg
 from rcl_interfaces.msg import ParameterType, ParameterValue
 from rcl_interfaces.srv import ListParameters, SetParametersAtomically
 from rclpy.lifecycle import TransitionCallbackReturn
-from ros_helpers import assert_running, controller_in_process, set_parameters
+from ros_helpers import PARAMS_FILE, Rig, assert_running, change_state, controller_in_process, set_parameters
 
 pytestmark = pytest.mark.dds
 NODE = "/uge_mpc_node"
@@ -94,3 +97,28 @@ def test_an_exception_in_configure_at_startup_is_the_startup_error(domain_id, mo
     with pytest.raises(StartupError, match=r"on_configure raised RuntimeError\('numba compile failed'\)"):
         with controller_in_process(domain_id, ["p"]):
             pass
+
+
+# -- 4. the last zero after cleanup ------------------------------------------------------------------
+@pytest.mark.parametrize("end", ["shutdown", "sigint"])
+def test_the_zero_sent_after_cleanup_carries_the_configured_limits(launch, client, end):
+    """After cleanup there is no navigator, and the zero the shutdown transition or SIGINT sends
+    took max_decel and max_steer_rate from the default vehicle (4 m/s^2, 3 rad/s), not the ones
+    configured: a drive that brakes at what it is sent braked harder than the truck was set to."""
+    ctrl = launch("controller", params_file=PARAMS_FILE,
+                  **{"vehicle.max_decel": 2.0, "vehicle.max_steer_rate": 1.5, "vehicle.emergency_decel": 6.0})
+    rig = Rig(client)
+    rig.wait_connected()
+    assert change_state(client, NODE, Transition.TRANSITION_DEACTIVATE)
+    client.spin_until(lambda: rig.drives and rig.drives[-1].drive.acceleration == 2.0, 20.0, "the deactivate zero")
+    assert change_state(client, NODE, Transition.TRANSITION_CLEANUP)
+    n = len(rig.drives)
+    if end == "shutdown":
+        assert change_state(client, NODE, Transition.TRANSITION_UNCONFIGURED_SHUTDOWN)
+    else:
+        ctrl.send_signal(signal.SIGINT)
+    assert ctrl.wait(20.0) == 0
+    client.spin_until(lambda: len(rig.drives) > n, 20.0, "the zero after cleanup")
+    for msg in rig.drives[n:]:
+        assert msg.drive.speed == 0.0, msg.drive
+        assert (msg.drive.acceleration, msg.drive.steering_angle_velocity) == (2.0, 1.5), msg.drive

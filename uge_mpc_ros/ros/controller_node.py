@@ -64,7 +64,7 @@ from .safety_thread import SafetyThread
 from .tf_listener import TfListener
 
 NAME = "uge_mpc_node"
-SETTINGS_DEFAULT_VEHICLE = VehicleConfig()  # before configure / after cleanup
+SETTINGS_DEFAULT_VEHICLE = VehicleConfig()  # unconfigured, when the parameters make no vehicle
 SUCCESS, FAILURE = TransitionCallbackReturn.SUCCESS, TransitionCallbackReturn.FAILURE
 RELIABLE1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -458,6 +458,18 @@ class ControllerNode(LifecycleNode):
         else:
             self._warn(f"goal in {frame!r} not moved with {frame} -> {self.frame}: {result.reason}")
 
+    def _vehicle_in_effect(self) -> VehicleConfig:
+        """The navigator's vehicle, or without one (unconfigured: before configure, after cleanup)
+        the one the parameters give: the zero sent then (shutdown after cleanup) carried the
+        default vehicle's max_decel and max_steer_rate, not the truck's. The defaults only when the
+        parameters do not make a vehicle (a configure refused them)."""
+        if self.navigator is not None:
+            return self.navigator.settings.vehicle
+        try:
+            return settings_from_values(self.values).vehicle
+        except ValueError:
+            return SETTINGS_DEFAULT_VEHICLE
+
     def _held_stop(self) -> np.ndarray:
         """Zero speed with the steering last sent: a stop on the arc being driven (the drive brakes
         at the max_decel it is sent), never a steering jump."""
@@ -468,7 +480,7 @@ class ControllerNode(LifecycleNode):
         """The e-stop's command: braking at emergency_decel through the command stage (the
         steering held), or zero when there is no navigator (nothing was commanded)."""
         if self.navigator is None:
-            v = SETTINGS_DEFAULT_VEHICLE
+            v = self._vehicle_in_effect()
             return np.zeros(2), v.emergency_decel, v.max_steer_rate
         shaped = self.navigator.stage.shape(np.zeros(2), e_stop=True)
         return shaped.command, shaped.acceleration, shaped.steering_rate
@@ -598,8 +610,7 @@ class ControllerNode(LifecycleNode):
         (rate limits); a zero sent from anywhere else (deactivate, watchdog, shutdown) carries
         max_decel in drive.acceleration, so the drive knows how hard it may brake. ``last``: no
         command follows (deactivate, shutdown, error): it stays zero under an e-stop too."""
-        vehicle = (self.navigator.settings.vehicle if self.navigator is not None
-                   else SETTINGS_DEFAULT_VEHICLE)
+        vehicle = self._vehicle_in_effect()
         accel, steer_rate = limits if limits is not None else (vehicle.max_decel, vehicle.max_steer_rate)
         if self.estop.active and not shaped_estop:
             # also covers a cycle that started before the stop arrived: brake at emergency_decel
