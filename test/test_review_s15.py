@@ -7,6 +7,11 @@ and should not have.
    0.3-0.5 s in-process (period 0.1 s; 2.4 s was seen in the review). Each limit now has a
    physical lower bound (``dynamics.VehicleConfig``, the reasons beside the fields); at the
    bound the cycle is as short as at the default (median 37 vs 36 ms, measured, not asserted).
+5. A params file's node key (``/*`` one token, ``/**`` any number): the reported defect, a ``*``
+   matched across '/', is not real (``test/ros/test_ros_review_s15.py`` compares ``matches``
+   with rclpy itself on 16 keys). What differed: rcl refuses a file with a ``*`` inside a name
+   (``/uge_*``: no wildcard; the node cannot start), where ``load_node_params`` took it as one,
+   so ``bench mpc --params`` ran a file the node refuses. Now it refuses it too.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ import pytest
 
 from uge_mpc_ros.command_stage import StoppingRule
 from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.params_file import key_problem, load_node_params, matches
 from uge_mpc_ros.ros.params import SPEC_BY_NAME, check_value
 
 # the lower bound of each limit (dynamics.py says why)
@@ -44,3 +50,29 @@ def test_at_the_bound_the_monitors_stopping_path_stays_short():
     # the stop itself: v^2 / (2 max_decel) = 16 m after 1.2 m of reaction
     assert path[0, -1, 0] == pytest.approx(1.2 + 16.0, abs=0.11)
 
+
+
+# -- 5. wildcards in a params file's node keys -------------------------------------------------------
+@pytest.mark.parametrize("key, fqn, applies", [  # as rclpy applies them (test_ros_review_s15.py)
+    ("/*", "/uge_mpc_node", True),
+    ("/*", "/truck/uge_mpc_node", False),  # one token, never across '/'
+    ("/truck/*", "/truck/uge_mpc_node", True),
+    ("/truck/*", "/truck/a/uge_mpc_node", False),
+    ("/*/*", "/truck/uge_mpc_node", True),
+    ("/**", "/a/b/uge_mpc_node", True),
+    ("/**/uge_mpc_node", "/uge_mpc_node", True),
+    ("/truck/**", "/truck/a/uge_mpc_node", True),
+    ("uge_mpc_node", "/uge_mpc_node", True),
+])
+def test_a_node_key_matches_as_rcl_matches_it(key, fqn, applies):
+    assert key_problem(key) is None and matches(key, fqn) is applies
+
+
+@pytest.mark.parametrize("key", ["uge_*", "/t*/uge_mpc_node", "/truck-1/*", "/uge_mpc_nod**"])
+def test_a_file_with_a_key_rcl_refuses_is_refused(tmp_path, key):
+    """rcl refuses such a file at start-up (the node: ``cannot start: ... node name must not contain
+    characters other than alphanumerics or '_'``); the benchmarks took ``uge_*`` as a wildcard."""
+    path = tmp_path / "truck.yaml"
+    path.write_text(f'"{key}":\n  ros__parameters:\n    safety_time: 0.3\n')
+    with pytest.raises(ValueError, match=r"truck.yaml: node name key .* no wildcard"):
+        load_node_params(path)

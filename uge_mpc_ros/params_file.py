@@ -41,8 +41,24 @@ def sections(tree: Any, prefix: str = "") -> Iterable[tuple[str, Any]]:
             yield from sections(value, f"{prefix}/{str(key).strip('/')}")
 
 
+# A token of a node-name key as rcl's params-file parser takes it: '*', '**', or a name (rcl refuses
+# any other, e.g. 'uge_*', with "node name must not contain characters other than alphanumerics or
+# '_'", and with it the whole file: rclpy.init fails, the node cannot start).
+_KEY_TOKEN = re.compile(r"\*\*?|[A-Za-z0-9_]+")
+
+
+def key_problem(key: str) -> str | None:
+    """Why rcl refuses the node-name key ``key`` of a params file, or None for a valid one."""
+    for token in key.strip("/").split("/"):
+        if token and not _KEY_TOKEN.fullmatch(token):
+            return (f"node name key {key!r}: {token!r} is neither a name (alphanumerics or '_') nor '*' / '**' "
+                    f"(a '*' inside a name is no wildcard: rcl refuses the file)")
+    return None
+
+
 def matches(pattern: str, fqn: str) -> bool:
-    """rcl's node-name matching: ``*`` one token, ``**`` any number of tokens."""
+    """rcl's node-name matching of a valid key (:func:`key_problem`): ``*`` one token, ``**`` any
+    number of tokens (checked against rclpy itself: test/ros/test_ros_review_s15.py)."""
     parts = [p for p in pattern.strip("/").split("/") if p]
     regex = ""
     for p in parts:
@@ -64,6 +80,10 @@ def load_node_params(path: str | Path, fqn: str = NODE_FQN) -> dict:
     found = list(sections(tree))
     if not found:
         raise ValueError(f"params file {path}: no 'ros__parameters' section (expected '/**: ros__parameters: ...')")
+    for key, _ in found:  # rcl checks every key, the other nodes' too, before applying any
+        problem = key_problem(key)
+        if problem is not None:
+            raise ValueError(f"params file {path}: {problem}")
     values: dict = {}
     applied = False
     for key, params in found:

@@ -20,7 +20,7 @@ from uge_mpc_ros.ros.runtime import StartupError, node_fqn, params_files, refuse
     ("/**/uge_mpc_node", "/a/b/uge_mpc_node", True),
     ("/**/uge_mpc_node", "/uge_mpc_node", True),
     ("uge_mpc", "/uge_mpc_node", False),
-    ("/uge_*", "/uge_mpc_node", True),
+    ("/*", "/uge_mpc_node", True),  # ("/uge_*": rcl refuses the file, test_review_s15.py)
     ("fake_lidar_node", "/uge_mpc_node", False),
 ])
 def test_node_name_keys_match_as_rcl_matches_them(pattern, fqn, ok):

@@ -122,3 +122,57 @@ def test_the_zero_sent_after_cleanup_carries_the_configured_limits(launch, clien
     for msg in rig.drives[n:]:
         assert msg.drive.speed == 0.0, msg.drive
         assert (msg.drive.acceleration, msg.drive.steering_angle_velocity) == (2.0, 1.5), msg.drive
+
+
+# -- 5. wildcards in a params file's node keys ------------------------------------------------------
+KEYS = ["/**", "**", "/*", "*", "/*/uge_mpc_node", "/**/uge_mpc_node", "/truck/*", "/*/*", "/**/*", "/truck/**",
+        "/a/**/uge_mpc_node", "uge_mpc_node", "/uge_*", "/uge_mpc_nod*", "/t*/uge_mpc_node", "/truck-1/*"]
+FQNS = ["/uge_mpc_node", "/truck/uge_mpc_node", "/a/b/uge_mpc_node"]
+
+
+def _rcl_applies(domain_id: int, path, fqn: str) -> bool | None:
+    """Whether rclpy gives the node ``fqn`` the file's ``probe`` (None: rcl refuses the file)."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.node import Node
+
+    context = Context()
+    try:
+        rclpy.init(args=["p", "--ros-args", "--params-file", str(path)], context=context, domain_id=domain_id)
+    except RuntimeError:  # RCLError: "Couldn't parse params file"
+        return None
+    try:
+        ns, name = fqn.rsplit("/", 1)
+        node = Node(name, namespace=ns or "/", context=context, automatically_declare_parameters_from_overrides=True)
+        applied = node.has_parameter("probe")
+        node.destroy_node()
+        return applied
+    finally:
+        rclpy.shutdown(context=context)
+
+
+def test_node_keys_match_as_rcl_applies_them(domain_id, tmp_path):
+    """``params_file`` (the node's "a section applies" check, the benchmarks' reading of a file)
+    against rclpy itself. The reported defect, a '*' matched across '/', is not there: on every
+    key rcl takes, ``matches`` agrees with it. A '*' inside a name (``/uge_*``) is no wildcard:
+    rcl refuses the whole file (the node cannot start), which ``load_node_params`` took as a
+    wildcard (``bench mpc --params`` ran a file the node refuses); now it refuses it too."""
+    from uge_mpc_ros.params_file import key_problem, load_node_params, matches
+
+    rcl, ours = {}, {}
+    for i, key in enumerate(KEYS):
+        path = tmp_path / f"keys{i}.yaml"
+        path.write_text(f'"{key}":\n  ros__parameters:\n    probe: 1\n')
+        for fqn in FQNS:
+            rcl[key, fqn] = _rcl_applies(domain_id, path, fqn)
+            ours[key, fqn] = None if key_problem(key) is not None else matches(key, fqn)
+            if rcl[key, fqn] is None:
+                with pytest.raises(ValueError, match="no wildcard"):
+                    load_node_params(path, fqn)
+    assert ours == rcl
+    assert rcl["/*", "/truck/uge_mpc_node"] is False and rcl["/uge_*", "/uge_mpc_node"] is None
+    both = tmp_path / "both.yaml"  # one bad key refuses the file, even when another applies
+    both.write_text('"/**":\n  ros__parameters:\n    probe: 1\n"/other_*":\n  ros__parameters:\n    x: 1\n')
+    assert _rcl_applies(domain_id, both, "/uge_mpc_node") is None
+    with pytest.raises(ValueError, match="'/other_\\*'"):
+        load_node_params(both)
