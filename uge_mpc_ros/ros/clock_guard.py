@@ -17,7 +17,9 @@ from rclpy.node import Node
 def refuse_negative_clock(node: Node) -> None:
     """Guard ``node``'s ``/clock`` subscription, the present one (``use_sim_time`` given at start)
     and any created later (``use_sim_time`` set at run time)."""
-    source = node._time_source  # rclpy keeps the time source and its subscription to itself
+    # Private in rclpy 7.1.6 (Jazzy), with no public replacement: the node's TimeSource, and its
+    # subscription, which TimeSource creates with its own clock_callback when sim time starts.
+    source = node._time_source
     handle = source.clock_callback
     logger = node.get_logger()  # not the node: see parameter_guard (no cycle through the node)
 

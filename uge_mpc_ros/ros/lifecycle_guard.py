@@ -14,6 +14,7 @@ import functools
 import traceback
 from typing import Any, Callable
 
+from lifecycle_msgs.srv import ChangeState
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 
@@ -21,8 +22,10 @@ def refuse_unavailable_transitions(node: LifecycleNode) -> None:
     """Wrap ``node``'s ``~/change_state`` callback: an id the current state does not offer is
     refused (logged, success=false). Requests by label are left to rclpy, which already refuses
     an unknown label."""
-    # rclpy keeps the service and the state machine private; nothing public replaces either.
-    service = node._service_change_state
+    # The service through the public ``Node.services`` (the lifecycle services are among them);
+    # the state machine stays private: rclpy 7.1.6 (Jazzy) has no public accessor for the current
+    # state or its transitions (the ~/get_* services' handlers are name-mangled).
+    service = next(s for s in node.services if s.srv_type is ChangeState)
     handle = service.callback
     machine, logger = node._state_machine, node.get_logger()  # not the node (see parameter_guard)
 
