@@ -40,6 +40,21 @@ def test_an_empty_parameter_name_is_refused_and_never_listed(launch, client):
     assert_running(ctrl)
 
 
+
+def test_an_undeclared_parameter_is_refused_with_its_name(launch, client):
+    """Found beside the empty name, the same rclpy line: its refusal of an undeclared name
+    (``ros2 param set /uge_mpc_node safty_time 0.3``) read "Invalid access to undeclared
+    parameter(s): []": the generator of names was used up by ``any()`` before the message was
+    made, so the vehicle team was not told which name, nor the one meant."""
+    ctrl = launch("controller")
+    result = set_parameters(client, NODE, [double("safty_time", 0.3)])[0]
+    assert not result.successful and "'safty_time'" in result.reason and "'safety_time'" in result.reason, result
+    atomic = client.node.create_client(SetParametersAtomically, f"{NODE}/set_parameters_atomically")
+    result = client.call(atomic, SetParametersAtomically.Request(parameters=[double("goal_x", 2.0), double("gaol_y", 1.0)]),
+                         timeout=20.0, probe=SetParametersAtomically.Request()).result
+    assert not result.successful and result.reason == "parameter(s) not declared: 'gaol_y' (did you mean 'goal_y'?)"
+    assert_running(ctrl)
+
 # -- 3. an exception in a lifecycle callback ---------------------------------------------------------
 def _raise(*args, **kwargs):
     raise RuntimeError("numba compile failed")
