@@ -100,5 +100,7 @@ def test_latency_paced_steps_are_timed_and_recorded(tmp_path, capsys, monkeypatc
     assert rc == 0
     report = json.loads(out.read_text())
     assert report["config"]["period"] == 0.02
-    assert waits == [0.02] * 4  # one wait before each timed step, none before the warm-up steps
+    # one wait before every step, warm-up steps included (4 scenes x 1 warm-up + 4 timed): so the
+    # first timed step of a scene follows a gap too
+    assert waits == [0.02] * 8
     assert "started every 0.02 s" in capsys.readouterr().out

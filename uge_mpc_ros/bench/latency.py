@@ -90,10 +90,11 @@ def time_method(method: str, budget: int, cfg: LatencyConfig, world: World, scen
     goal = world.goals[0]
     samples: list[float] = []
     per_scene = max(1, cfg.repeat // len(scenes))
-    pacer = Pacer(cfg.period)
+    pacer = Pacer(cfg.period)  # the warm-up steps too: each timed step then follows a period's gap
     for pose, costmap in scenes:
         controller.reset()
         for _ in range(cfg.warmup):
+            pacer.wait()
             controller.step(pose, costmap, goal)
         gc.collect()
         for _ in range(per_scene):
