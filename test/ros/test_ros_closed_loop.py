@@ -167,7 +167,16 @@ def test_the_live_run_keeps_the_rate_limits_and_brakes_hard_only_in_emergencies(
 
 def test_offline_replay_of_the_run_reproduces_its_commands(run):
     result = replay_bag(run.bag)
-    assert result.mode == "recorded cycles" and len(result.cycles) == len(run.cycles)
+    assert result.mode == "recorded cycles"
+    # The bag's /diagnostics reader and this process's own are two readers that match the node's
+    # publisher each in its own time (volatile QoS): the bag may miss the first records, published
+    # before its reader matched (seen once in a fresh-clone CI run: 123 of 124, the first one).
+    # Only there: the goal goes out after the runner heard a cycle, so a missing record is one
+    # before the goal, and from the bag's first record on every cycle is there.
+    stamps = [c["stamp_ns"] for c in run.cycles]
+    missed = len(stamps) - len(result.cycles)
+    assert 0 <= missed <= 10 and [c.stamp_ns for c in result.cycles] == stamps[missed:], (missed, len(stamps))
+    assert all(c["status"] == "no_goal" for c in run.cycles[:missed]), run.cycles[:missed]
     differ = [k for k, c in enumerate(result.cycles) if not np.array_equal(c.command, c.recorded)]
     # evidence for a failure: the recorder (best-effort /scan) must hold every scan the node fused
     fused = sum(c["scans_fused"] for c in run.cycles)
