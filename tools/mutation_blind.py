@@ -30,6 +30,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind8 ...   # the eighth round (session 12)
     .venv/bin/python tools/mutation_blind.py --list blind9 ...   # the ninth round (session 13)
     .venv/bin/python tools/mutation_blind.py --list blind10 ...  # the tenth round (session 14)
+    .venv/bin/python tools/mutation_blind.py --list blind11 ...  # the eleventh round (session 15)
 """
 
 from __future__ import annotations
@@ -71,7 +72,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          "blind8": ("mutants_blind8", "mutation_blind8.json"),
          # the ninth round (session 13): core and navigator path, written blind by a helper
          "blind9": ("mutants_blind9", "mutation_blind9.json"),
-         "blind10": ("mutants_blind10", "mutation_blind10.json")}
+         "blind10": ("mutants_blind10", "mutation_blind10.json"),
+         # the eleventh round (session 15): core and navigator path, written blind by a helper
+         "blind11": ("mutants_blind11", "mutation_blind11.json")}
 LIST_NAME = "blind"
 
 
