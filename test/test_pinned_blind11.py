@@ -74,6 +74,26 @@ def test_b11_port_65536_is_refused_as_malformed_before_any_connection():
             backends.check_address(address)
 
 
+def test_b11_the_ray_backend_gets_the_threads_asked_for():
+    """b11_backends_threads_not_passed (the lead's resumed run): ``--threads`` is passed on to the
+    backend, whose every trial "is one task of ``threads`` CPUs" (bench/backends.py)."""
+    pytest.importorskip("ray")
+    from uge_mpc_ros.bench import backends
+
+    backend = backends.make_backend("ray", None, 4, 2)
+    assert (backend.num_cpus, backend.threads) == (4, 2)
+
+
+def test_b11_tuning_a_missing_noise_component_keeps_its_own_default():
+    """b11_tune_steer_default_speed (the lead's resumed run): to_overrides fills the component not
+    tuned with the shared sampling-noise default of that component (SamplerConfig.noise_std: 1 m/s,
+    10 deg)."""
+    default_v, default_steer = make_config("mppi").noise_std
+    assert default_steer == pytest.approx(math.radians(10.0))
+    assert tune_space.to_overrides("mppi", {"noise_std_v": 1.5})["noise_std"] == [1.5, pytest.approx(default_steer)]
+    assert tune_space.to_overrides("mppi", {"noise_std_steer": 0.2})["noise_std"] == [pytest.approx(default_v), 0.2]
+
+
 def _open_world(goal, goal_radius=0.25, circles=()):
     from uge_mpc_ros.world import World
 
