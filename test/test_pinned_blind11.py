@@ -123,6 +123,56 @@ def test_b11_a_start_closer_than_the_margin_has_no_path_with_that_margin():
 # -- navigator path ------------------------------------------------------------------------------
 
 
+def test_b11_no_path_longer_than_max_length_is_returned():
+    """b11_world_check_max_length_parent (the lead's resumed run): "Returns None if no path of at most ``max_length``
+    exists": a returned path is never longer than ``max_length``, also when a coarse lattice
+    (2 m primitives sampled every metre) enters the goal region well inside its last primitive."""
+    from uge_mpc_ros.world_check import shortest_feasible_path
+
+    vehicle = VehicleConfig()
+    world = _open_world((7.0, 13.0), goal_radius=1.0)
+    coarse = {"step": 2.0, "sample_spacing": 1.0}
+    free = shortest_feasible_path(world, vehicle, 0, **coarse)
+    assert free is not None
+    for cut in (0.05, 0.2, 0.5, 0.8):
+        limit = free.length - cut
+        found = shortest_feasible_path(world, vehicle, 0, max_length=limit, **coarse)
+        assert found is None or found.length <= limit + 1e-9, (limit, found and found.length)
+
+
+def test_b11_the_adaptive_choice_moves_its_average_by_alpha_toward_a_new_timing():
+    """b11_kernels_adaptive_average_swapped (the lead's resumed run): AdaptiveChoice keeps "the moving average of seconds
+    per unit of work": a new timing moves the average by ``alpha`` (0.25, the default) of the
+    difference. By hand: parallel timed at 1 s per unit, serial at 2; a parallel call of 3 s gives
+    1 + 0.25 x 2 = 1.5 (still the faster variant), not 2.5."""
+    from uge_mpc_ros import kernels
+
+    class Clock:
+        now = 0.0
+
+        def __call__(self):
+            return self.now
+
+    clock = Clock()
+    choice = kernels.AdaptiveChoice(clock=clock)
+    assert choice.alpha == 0.25
+    durations = {"serial": [9.0, 2.0, 2.0], "parallel": [9.0, 1.0, 3.0, 1.0]}  # first of each not counted
+    calls: list[str] = []
+
+    def kernel(name):
+        def run():
+            calls.append(name)
+            clock.now += durations[name].pop(0)
+        return run
+
+    for _ in range(6):
+        choice.run("pairs", 1.0, kernel("serial"), kernel("parallel"), ())
+    assert calls == ["parallel", "parallel", "serial", "serial", "parallel", "parallel"]
+    stats = choice.stats[("pairs", 1)]
+    assert stats.rate[0] == pytest.approx(2.0)
+    assert stats.rate[1] == pytest.approx(1.5 + 0.25 * (1.0 - 1.5))  # 1.5 after the 3 s call, then 1 s
+
+
 def test_b11_a_scan_of_only_invalid_beams_is_empty_not_blind():
     """b11_scan_fusion_invalid_is_blind: a blind scan is one whose every *valid* beam reads "no
     return" after near returns; a scan without a single valid beam (all NaN) is counted as
