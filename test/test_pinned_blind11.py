@@ -200,6 +200,21 @@ def test_b11_a_scan_of_only_invalid_beams_is_empty_not_blind():
     assert fusion.last_scan_ns == 2_000_000  # not fresh
 
 
+def test_b11_a_pooled_beam_is_its_groups_nearest_return_whatever_else_the_group_holds():
+    """b11_scan_fusion_pool_unmasked (the lead's resumed run): "Groups of ``k`` beams -> one: its nearest return
+    (conservative), else no return (inf) if any beam had none, else invalid (NaN)": an invalid
+    beam (NaN, or below range_min) beside a return does not hide the return."""
+    from uge_mpc_ros.scan_fusion import _classes, _pooled
+
+    ranges = np.array([math.nan, 2.0, math.inf,   # a return beside an invalid beam and a no-return
+                       0.05, 3.0, 12.0,           # below range_min, a return, beyond range_max
+                       math.nan, math.nan, math.inf,
+                       math.nan, 0.0, math.nan])
+    hit, no_return = _classes(ranges, 0.15, 10.0)
+    pooled = _pooled(ranges, hit, no_return, 3)
+    assert pooled[:3].tolist() == [2.0, 3.0, math.inf] and math.isnan(pooled[3])
+
+
 def test_b11_a_scan_listed_with_a_negative_time_increment_is_deskewed_too():
     """b11_gate_negative_time_increment: a sweep's beams are fused from the poses of their own
     times whichever way the scan is listed (scan_problem takes |time_increment|; beam_times runs a
