@@ -20,6 +20,7 @@ import pytest
 from uge_mpc_ros.bench import tune_space
 from uge_mpc_ros.controllers import make_config
 from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.frames import TransformTree
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -171,6 +172,22 @@ def test_b11_the_adaptive_choice_moves_its_average_by_alpha_toward_a_new_timing(
     stats = choice.stats[("pairs", 1)]
     assert stats.rate[0] == pytest.approx(2.0)
     assert stats.rate[1] == pytest.approx(1.5 + 0.25 * (1.0 - 1.5))  # 1.5 after the 3 s call, then 1 s
+
+
+def test_b11_a_dynamic_transform_with_the_same_stamp_replaces_the_one_held():
+    """b11_frames_same_stamp_dropped (the lead's resumed run): the tree keeps the latest transform of each child frame and
+    drops only an older dynamic one ("an older dynamic transform: the newer one stays"); the same
+    stamp again is not older (an unstamped publisher sends 0 every time)."""
+    tree = TransformTree()
+    tree.set("odom", "base_link", (1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 5)
+    tree.set("odom", "base_link", (2.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 5)
+    np.testing.assert_allclose(tree.lookup("odom", "base_link").translation, [2.0, 0.0, 0.0])
+    tree.set("odom", "base_link", (3.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 4)  # older: ignored
+    np.testing.assert_allclose(tree.lookup("odom", "base_link").translation, [2.0, 0.0, 0.0])
+    unstamped = TransformTree()
+    for x in (1.0, 2.0, 3.0):
+        unstamped.set("map", "odom", (x, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+    np.testing.assert_allclose(unstamped.lookup("map", "odom").translation, [3.0, 0.0, 0.0])
 
 
 def test_b11_a_scan_of_only_invalid_beams_is_empty_not_blind():
