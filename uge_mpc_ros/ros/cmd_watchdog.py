@@ -37,7 +37,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from .clock_guard import refuse_negative_clock
-from .parameter_guard import refuse_unknown_parameter_types
+from .parameter_guard import guard_parameter_requests
 from .runtime import StartupError, refuse_unknown_parameters, run_node
 
 NAME = "cmd_watchdog"
@@ -71,7 +71,7 @@ def _finite(*values: float) -> bool:
 class CmdWatchdog(Node):
     def __init__(self, **node_options) -> None:
         super().__init__(NAME, **node_options)
-        refuse_unknown_parameter_types(self)  # rclpy would end the process on an unknown ParameterValue.type
+        guard_parameter_requests(self)  # rclpy would end the process on an unknown ParameterValue.type
         refuse_negative_clock(self)  # and on a /clock before 1970 with use_sim_time
         self.declare_parameter("timeout", 0.25, ParameterDescriptor(
             description="s without an input command after which zero is published", read_only=True,

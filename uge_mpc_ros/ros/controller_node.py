@@ -55,7 +55,7 @@ from . import conversions as cv
 from .clock_guard import refuse_negative_clock
 from .footprint import footprint_msg
 from .lifecycle_guard import logs_exceptions, refuse_unavailable_transitions
-from .parameter_guard import refuse_unknown_parameter_types
+from .parameter_guard import guard_parameter_requests
 from .node_status import ERROR, LEVEL_NAMES, OK, WARN, EStop, GoalTracker, SummaryWindow, cost_term_values, level_of
 from .params import (SPEC_BY_NAME, SPECS, check_node_values, descriptor, goal_from_values, is_safety_parameter,
                      ros_value, safety_notes, settings_from_values)
@@ -99,7 +99,7 @@ class ControllerNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NAME)
         refuse_unavailable_transitions(self)  # rclpy would end the process on one
-        refuse_unknown_parameter_types(self)  # likewise on a ParameterValue.type it does not know
+        guard_parameter_requests(self)  # likewise on a ParameterValue.type it does not know
         refuse_negative_clock(self)  # and on a /clock before 1970 with use_sim_time
         for spec in SPECS:
             self.declare_parameter(spec.name, ros_value(spec.default), descriptor(spec))

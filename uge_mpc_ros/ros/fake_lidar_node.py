@@ -39,7 +39,7 @@ from ..sim.fake_lidar_config import FakeLidarParams, setup
 from ..world import WorldError
 from . import conversions as cv
 from .clock_guard import refuse_negative_clock
-from .parameter_guard import refuse_unknown_parameter_types
+from .parameter_guard import guard_parameter_requests
 from .runtime import StartupError, refuse_unknown_parameters, run_node
 from .tf_listener import TF_QOS, TF_STATIC_PUB_QOS, transform_msg
 
@@ -51,7 +51,7 @@ _PARAMS = flat_settings(FakeLidarParams)
 class FakeLidarNode(Node):
     def __init__(self) -> None:
         super().__init__(NAME)
-        refuse_unknown_parameter_types(self)  # rclpy would end the process on an unknown ParameterValue.type
+        guard_parameter_requests(self)  # rclpy would end the process on an unknown ParameterValue.type
         refuse_negative_clock(self)  # and on a /clock before 1970 with use_sim_time
         for name, s in _PARAMS.items():
             self.declare_parameter(name, s.default, ParameterDescriptor(description=s.meta.text(), read_only=True))

@@ -40,7 +40,7 @@ def _refusal(param) -> SetParametersResult | None:
                                                         f"(rcl_interfaces/ParameterType defines 0-9)")
 
 
-def refuse_unknown_parameter_types(node: Node) -> None:
+def guard_parameter_requests(node: Node) -> None:
     """Wrap ``node``'s ``~/set_parameters`` and ``~/set_parameters_atomically`` callbacks: an entry
     of an unknown type or with an empty name is refused (logged, successful=false, nothing else of
     an atomic request set); the other entries of a ``set_parameters`` request are set one by one,
