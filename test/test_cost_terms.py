@@ -144,6 +144,29 @@ def test_rules_latch_at_the_first_hit_and_stop_at_the_goal() -> None:
     assert rules.latched is None  # nothing collides: no latch to apply
 
 
+def test_goal_margin_moves_the_goal_stop_inside_the_disk() -> None:
+    """States x = 0.05, 0.85, 0.95 toward the goal (1.05, 0), goal_radius 0.25, lambda_dist 10:
+    state 1 is 0.2 m from the goal (inside the disk), state 2 0.1 m. With no margin the plan stops
+    at state 1: J = 10 (1.0 + 0.2) = 12. With a 0.1 m margin (plan disk 0.15 m) state 1 does not
+    count as reached, state 2 does: J = 10 (1.0 + 0.2 + 0.1) = 13."""
+    states, goal, controls = states_at(0.05, 0.85, 0.95), np.array([1.05, 0.0]), np.zeros((1, 2, 2))
+    plain = trajectory_cost(states, controls, strip(), goal, CostConfig(lambda_dist=10.0, goal_radius=0.25))
+    assert plain.reached[0] and plain.end_index[0] == 1 and plain.total[0] == pytest.approx(12.0, rel=1e-12)
+    margin = CostConfig(lambda_dist=10.0, goal_radius=0.25, goal_margin=0.1)
+    assert margin.plan_goal_radius == pytest.approx(0.15)
+    inner = trajectory_cost(states, controls, strip(), goal, margin)
+    assert inner.reached[0] and inner.end_index[0] == 2 and inner.total[0] == pytest.approx(13.0, rel=1e-12)
+    # a plan that only grazes the disk (0.2 m at best) does not reach the goal with the margin
+    grazing = trajectory_cost(states_at(0.05, 0.85), np.zeros((1, 1, 2)), strip(), goal, margin)
+    assert not grazing.reached[0] and grazing.end_index[0] == 1
+
+
+@pytest.mark.parametrize("margin", [0.25, 0.3, -0.01, math.nan])
+def test_a_goal_margin_not_below_the_goal_radius_is_refused(margin: float) -> None:
+    with pytest.raises(ValueError, match="goal_margin"):
+        CostConfig(goal_radius=0.25, goal_margin=margin)
+
+
 def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() -> None:
     """States x = 0.05, 0.15, 0.25, 0.35 (T = 3), column 1 marked, goal (1.05, 0) never reached;
     lambda_obs 50, C_collided 1000, lambda_dist 10, lambda_u 2 with controls v = 0, 1, 1 from 0.

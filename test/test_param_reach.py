@@ -35,7 +35,7 @@ VALUES: dict[str, object] = {
     "horizon": 40, "local_map.size": 30.0, "local_map.resolution": 0.2, "local_map.min_log_odds": -3.0,
     "local_map.max_log_odds": 5.0, "local_map.occupied_log_odds": 1.0, "goal_yaw_tolerance": 0.5,
     "vehicle.v_min": 0.5, "vehicle.footprint_offset": 0.1, "lidar_y": 0.1, "lidar_yaw": 0.3,
-    "progress.explore_gain": 2.0, "threads": 1, "goal_x": 3.0, "goal_y": -2.0, "base_frame": "chassis",
+    "progress.explore_gain": 2.0, "threads": 1, "cost.goal_margin": 0.1, "goal_x": 3.0, "goal_y": -2.0, "base_frame": "chassis",
 }
 
 

@@ -169,6 +169,8 @@ COST_CHANGES: dict[str, Change] = {
                          why="only a colliding sample pays it: its weight must not round to 0"),
     "goal_radius": Change((0.8,), goal="near", why="a sample must come within the larger radius"),
     "goal_distance": Change(("geodesic",)),
+    "goal_margin": Change((0.7,), goal="near", cost_context={"goal_radius": 0.8},
+                          why="samples must reach the 0.8 m disk, not all of them its inner 0.1 m"),
     # the monitor's rule reaches far (3 s of reaction at the scene's 1 m/s) so that some first controls fail it
     "lambda_monitor": Change((1e4,), monitor_time=3.0, why="needs a stopping rule (the navigator's stage)"),
     "monitor_margin": Change((1.0,), monitor_time=3.0, cost_context={"lambda_monitor": 1e4},

@@ -1,8 +1,8 @@
 """The trajectory cost of the paper (eq. cost_function_unified) as a sum of terms, vectorised over a batch.
 
 J = sum_{t <= end} C_state(x_t) + lambda_u sum_{t < end} C_u(u_t), where ``end`` is the first
-state inside the goal region (cost accumulation stops there; its C_state is the terminal cost)
-or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal|| before the first colliding
+state inside the goal region (radius ``goal_radius - goal_margin``: cost accumulation stops there;
+its C_state is the terminal cost) or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal|| before the first colliding
 state, and lambda_obs C_collided + lambda_dist d_c from it on, with d_c frozen at that state.
 The distance is the paper's straight line, or with ``goal_distance="geodesic"`` the cost-to-go
 through the costmap (cost_to_go.py); the goal test is always the straight line.
@@ -70,6 +70,13 @@ class CostConfig:
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
         "goal reached within this distance (m)", unit="m", range=(0.001, 100.0), name="goal_radius"))
+    # The real loop ends a little off the plan (the plant's lag, the cycle's delays): a plan that
+    # only grazes the goal disk left the demo's truck 0.31 m from the goal, beside a 0.25 m disk,
+    # with no forward arc closer (README, session 15). 0: the paper's rule.
+    goal_margin: float = field(default=0.0, metadata=param(
+        "the plan counts as reaching the goal (and stops costing) only within goal_radius - goal_margin of it, so "
+        "it aims this far inside the goal disk; the navigator's arrival test stays goal_radius (0: the paper's)",
+        unit="m", range=(0.0, 100.0)))
     goal_distance: str = field(default="euclidean", metadata=param(
         "distance to the goal in the cost: 'euclidean' (the paper's) or 'geodesic' (cost-to-go through the local "
         "costmap)", choices=GOAL_DISTANCES))  # the paper's; "geodesic": cost-to-go around obstacles
@@ -91,9 +98,17 @@ class CostConfig:
             raise ValueError(f"CostConfig.geodesic_clearance={self.geodesic_clearance!r} must be in [0, 2] m")
         if not (self.goal_radius > 0 and math.isfinite(self.goal_radius)):
             raise ValueError(f"CostConfig.goal_radius={self.goal_radius!r} must be > 0")
+        if not (0.0 <= self.goal_margin < self.goal_radius):
+            raise ValueError(f"CostConfig.goal_margin={self.goal_margin!r} must be >= 0 and below "
+                             f"goal_radius={self.goal_radius!r} (the plan's goal disk would vanish)")
         if self.goal_distance not in GOAL_DISTANCES:
             raise ValueError(f"CostConfig.goal_distance={self.goal_distance!r}: "
                              f"choose one of {', '.join(GOAL_DISTANCES)}")
+
+    @property
+    def plan_goal_radius(self) -> float:
+        """The goal disk of the plan's goal stop: ``goal_radius`` less ``goal_margin``."""
+        return self.goal_radius - self.goal_margin
 
 
 # -- what the terms read -----------------------------------------------------------------------
@@ -413,6 +428,6 @@ def trajectory_cost(
     collision monitor's test for ``lambda_monitor`` (None: that term adds nothing).
     """
     inputs = CostInputs(states, controls, costmap, goal, previous_command)
-    return evaluate_terms(inputs, cost_terms(config, control_scale, braking_decel, stopping), config.goal_radius,
+    return evaluate_terms(inputs, cost_terms(config, control_scale, braking_decel, stopping), config.plan_goal_radius,
                           breakdown)
 
