@@ -1,6 +1,6 @@
 # Parameters of uge_mpc_node on the 1/5-scale truck (load with --params-file).
 # Every parameter the node declares is listed by `ros2 param list /uge_mpc_node` (or, without the
-# ros2 CLI, `uge-mpc params`); those not given here keep the defaults of the core dataclasses.
+# ros2 CLI, `uge-mpc param list /uge_mpc_node`; offline: `uge-mpc param table`); those not given here keep the defaults of the core dataclasses.
 # Floats must be written with a decimal point (ROS parameters are strictly typed).
 # Keyed "/**" so that it applies whatever the node's name and namespace (-r __ns:=/truck,
 # -r __node:=other): a file keyed by the bare node name is silently ignored by a renamed node.
@@ -70,7 +70,7 @@
       v_min: 0.0
       # 4 m/s as in the paper. A lower limit was tried for the demo world (mpc_1) and made it
       # worse: at 2-3 m/s the 4 s horizon sees less than the LiDAR does, the vehicle enters
-      # the cup and hits its inner corners (see README, "Running the nodes").
+      # the cup and hits its inner corners (measured 2026-12-13, commit ce70e78; the figures were not kept).
       v_max: 4.0
       max_steer: 0.5235987756  # 30 deg
       allow_reverse: false

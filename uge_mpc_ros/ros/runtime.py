@@ -69,7 +69,7 @@ def refuse_unknown_parameters(node: Node) -> None:
         close = difflib.get_close_matches(name, declared, n=1, cutoff=0.6)
         hints.append(f"{name!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
     raise UnknownParameterError(f"unknown parameter(s) {', '.join(hints)}: {node.get_name()} does not declare "
-                       f"them (`uge-mpc params` lists those it does)")
+                       f"them (`uge-mpc param table` lists those it does)")
 
 
 def _ros_args(args: list[str]) -> list[str]:
