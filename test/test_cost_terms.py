@@ -161,6 +161,29 @@ def test_goal_margin_moves_the_goal_stop_inside_the_disk() -> None:
     assert not grazing.reached[0] and grazing.end_index[0] == 1
 
 
+def test_time_term_charges_every_counted_state_so_reaching_sooner_pays() -> None:
+    """Goal (1.05, 0), radius 0.15, lambda_dist 10, lambda_time 2. Standing 0.3 m off the goal for
+    T = 3: 4 states x (3 + 2) = 20. Reaching it at state 1 (x = 0.95): 10 (1.0 + 0.1) + 2 x 2
+    = 15; without the time term the standing row costs 12 and the reaching one 11: the term
+    widens the gap by 2 per state saved."""
+    goal, controls = np.array([1.05, 0.0]), np.zeros((2, 3, 2))
+    rows = np.array([states_at(0.75, 0.75, 0.75, 0.75)[0], states_at(0.05, 0.95, 0.95, 0.95)[0]])
+    with_time = trajectory_cost(rows, controls, strip(), goal, CostConfig(lambda_dist=10.0, lambda_time=2.0,
+                                                                          goal_radius=0.15), breakdown=True)
+    np.testing.assert_allclose(with_time.total, [20.0, 15.0], rtol=1e-12)
+    assert with_time.breakdown(0)["time"] == pytest.approx(8.0) and with_time.breakdown(1)["time"] == pytest.approx(4.0)
+    plain = trajectory_cost(rows, controls, strip(), goal, CostConfig(lambda_dist=10.0, goal_radius=0.15))
+    np.testing.assert_allclose(plain.total, [12.0, 11.0], rtol=1e-12)
+
+
+def test_time_term_is_the_same_for_every_plan_that_misses_the_goal() -> None:
+    rows = np.array([states_at(0.05, 0.15, 0.25)[0], states_at(0.05, 0.35, 0.55)[0]])
+    goal, controls = np.array([5.0, 0.0]), np.zeros((2, 2, 2))
+    a = trajectory_cost(rows, controls, strip(), goal, CostConfig(lambda_time=3.0)).total
+    b = trajectory_cost(rows, controls, strip(), goal, CostConfig()).total
+    np.testing.assert_allclose(a - b, [9.0, 9.0], rtol=1e-12)
+
+
 @pytest.mark.parametrize("margin", [0.25, 0.3, -0.01, math.nan])
 def test_a_goal_margin_not_below_the_goal_radius_is_refused(margin: float) -> None:
     with pytest.raises(ValueError, match="goal_margin"):
@@ -179,7 +202,7 @@ def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() 
                              config, np.ones(2), np.zeros(2), breakdown=True)
     shares = result.breakdown(0)
     assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0, "braking": 0.0,
-                              "monitor": 0.0}, rel=1e-12)
+                              "monitor": 0.0, "time": 0.0}, rel=1e-12)
     assert result.total[0] == pytest.approx(150039.0, rel=1e-12)
     assert result.collided[0] and not result.reached[0] and result.end_index[0] == 3
 
@@ -279,7 +302,7 @@ def test_random_batches_match_the_reference(seed: int, lambda_u: float) -> None:
 def test_cost_terms_follow_the_config() -> None:
     terms = cost_terms(CostConfig(lambda_obs=5.0, lambda_dist=2.0, lambda_u=1.5, c_collided=9.0,
                                   goal_distance="geodesic"), np.array([1.0, 2.0]))
-    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking", "monitor"]
+    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking", "monitor", "time"]
     assert (terms[0].weight, terms[0].c_collided) == (5.0, 9.0)
     assert (terms[1].weight, terms[1].distance) == (2.0, "geodesic")
     assert terms[2].weight == 1.5 and terms[2].scale.tolist() == [1.0, 2.0]
@@ -296,12 +319,13 @@ def test_the_plan_carries_its_cost_per_term(method: str) -> None:
     cost = CostConfig(lambda_u=5.0)
     controller = make_controller(method, cost=cost, horizon=20, sample_budget=256, seed=3)
     plan = controller.step(np.zeros(3), cm, np.array([4.0, 0.0]))
-    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor"}
+    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor", "time"}
     assert sum(plan.cost_terms.values()) == pytest.approx(plan.cost, rel=1e-12)
     assert not plan.collided and not plan.reached
     assert plan.cost_terms["obstacle"] == pytest.approx(cost.lambda_obs * cm.footprint_cost(plan.states).sum(), rel=1e-12)
     assert plan.cost_terms["obstacle"] > 0 and plan.cost_terms["smoothness"] > 0
     keys = cost_term_values(plan)
-    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_monitor", "cost_obstacle", "cost_smoothness"]
+    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_monitor", "cost_obstacle", "cost_smoothness",
+                            "cost_time"]
     assert float(keys["cost_obstacle"]) == pytest.approx(plan.cost_terms["obstacle"], rel=1e-5)
     assert cost_term_values(None) == {}

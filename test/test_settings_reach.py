@@ -165,6 +165,7 @@ COST_CHANGES: dict[str, Change] = {
     "lambda_dist": Change((1.0, 100.0)),
     "lambda_u": Change((50.0,)),
     "lambda_brake": Change((100.0,)),
+    "lambda_time": Change((20.0,), goal="near", why="only plans that reach the goal within the horizon differ"),
     "c_collided": Change((10.0, 1e5), goal="blocked", context={"temperature": 1e6},
                          why="only a colliding sample pays it: its weight must not round to 0"),
     "goal_radius": Change((0.8,), goal="near", why="a sample must come within the larger radius"),

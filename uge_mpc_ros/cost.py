@@ -18,7 +18,9 @@ In the spirit of Nav2's critics (without plugin loading), each part is a term th
   collision monitor has to stop it;
 - :class:`MonitorTerm`: lambda_monitor once for a sample whose first control the collision
   monitor would brake (its stopping path meets a mapped obstacle; not in the paper, 0 in its
-  tables): the plan picks a first command the monitor passes where one is at hand.
+  tables): the plan picks a first command the monitor passes where one is at hand;
+- :class:`TimeTerm`: lambda_time at every state (not in the paper, 0 in its tables): with the
+  goal stop, reaching the goal within the horizon pays lambda_time per state it saves.
 
 The trajectory-level rules (:func:`trajectory_rules`: the collision latch and the goal stop)
 are applied once, on top of all terms: from the first colliding state on each term takes its
@@ -66,6 +68,13 @@ class CostConfig:
     monitor_margin: float = field(default=0.2, metadata=param(
         "clearance (m) the lambda_monitor term asks of a first control's stopping path beyond the monitor's own "
         "test (which asks none): the monitor does not model the steering servo's lag", unit="m", range=(0.0, 5.0)))
+    # A plan that stands 0.31 m beside the goal (a turning radius too wide to turn into it) costs
+    # 80 x 0.31 x lambda_dist over the horizon, less than the loop that reaches it: the summed
+    # distance keeps the truck there. A cost per state before the goal makes reaching it pay;
+    # every plan that does not reach the goal pays the same, so far from it nothing changes.
+    lambda_time: float = field(default=0.0, metadata=param(
+        "cost of every planned state before the goal is reached (a time penalty: reaching the goal within the "
+        "horizon pays lambda_time per state it saves; 0: off, the paper's)", range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
@@ -88,7 +97,8 @@ class CostConfig:
         "0: the footprint circle only", unit="m", range=(0.0, 2.0)))
 
     def __post_init__(self) -> None:
-        for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "lambda_monitor", "c_collided"):
+        for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "lambda_monitor", "lambda_time",
+                     "c_collided"):
             value = getattr(self, name)
             if not (value >= 0 and math.isfinite(value)):
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
@@ -276,6 +286,22 @@ class MonitorTerm:
         return None
 
 
+@dataclass(frozen=True)
+class TimeTerm:
+    """lambda_time at every state (entry 0 too): with the goal stop, lambda_time times the number
+    of counted states, so a plan that reaches the goal sooner costs less by lambda_time per state;
+    the same for every plan that does not reach it. Not latched (it is the same after a collision)."""
+
+    weight: float
+    name: str = "time"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        return np.full(inputs.states.shape[:2], self.weight)
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> None:
+        return None
+
+
 def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
                braking_decel: float = math.inf, stopping: StoppingCheck | None = None) -> tuple[CostTerm, ...]:
     """The terms of ``config`` in the paper's order (the order their values are added in), then
@@ -285,7 +311,8 @@ def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
             GoalDistanceTerm(config.lambda_dist, config.goal_distance, config.geodesic_clearance),
             SmoothnessTerm(config.lambda_u, control_scale),
             BrakingTerm(config.lambda_brake, braking_decel),
-            MonitorTerm(config.lambda_monitor, stopping, config.monitor_margin))
+            MonitorTerm(config.lambda_monitor, stopping, config.monitor_margin),
+            TimeTerm(config.lambda_time))
 
 
 # -- the trajectory-level rules ----------------------------------------------------------------
