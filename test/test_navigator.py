@@ -63,6 +63,18 @@ def test_drives_towards_the_goal_within_limits():
     assert c.clearance == math.inf  # nothing mapped
 
 
+def test_goal_margin_narrows_only_the_plans_goal_not_the_arrival_test():
+    """cost.goal_margin makes plans aim inside the disk; the truck 0.22 m from the goal is still
+    inside the 0.25 m goal_radius and has arrived."""
+    from uge_mpc_ros.cost import CostConfig
+    nav = Navigator(replace(SMALL, cost=CostConfig(goal_radius=0.25, goal_margin=0.2)))
+    nav.set_goal(np.array([1.0, 0.22]))
+    feed(nav, 0, (0.0, 0.0, 0.0))
+    assert nav.cycle(10 * MS).status == DRIVING
+    feed(nav, 100, (1.0, 0.0, 0.0))
+    assert nav.cycle(110 * MS).status == REACHED
+
+
 def test_goal_between_two_odometry_samples_counts_as_reached_and_latches():
     nav = Navigator(SMALL)
     nav.set_goal(np.array([1.0, 0.0]))
