@@ -68,10 +68,10 @@ class CostConfig:
     monitor_margin: float = field(default=0.2, metadata=param(
         "clearance (m) the lambda_monitor term asks of a first control's stopping path beyond the monitor's own "
         "test (which asks none): the monitor does not model the steering servo's lag", unit="m", range=(0.0, 5.0)))
-    # A plan that stands 0.31 m beside the goal (a turning radius too wide to turn into it) costs
-    # 80 x 0.31 x lambda_dist over the horizon, less than the loop that reaches it: the summed
-    # distance keeps the truck there. A cost per state before the goal makes reaching it pay;
-    # every plan that does not reach the goal pays the same, so far from it nothing changes.
+    # The summed distance does not ask for arriving: a plan that stays 0.3 m off the goal for the
+    # whole horizon can cost less than a detour that reaches it. A cost per state before the goal
+    # makes arriving pay; every plan that misses the goal pays the same, so far from it nothing
+    # changes. Session 16: no measurable effect (docs/algorithms-notes.md, "The goal disk in the plan").
     lambda_time: float = field(default=0.0, metadata=param(
         "cost of every planned state before the goal is reached (a time penalty: reaching the goal within the "
         "horizon pays lambda_time per state it saves; 0: off, the paper's)", range=(0.0, 1e9)))
@@ -81,7 +81,8 @@ class CostConfig:
         "goal reached within this distance (m)", unit="m", range=(0.001, 100.0), name="goal_radius"))
     # The real loop ends a little off the plan (the plant's lag, the cycle's delays): a plan that
     # only grazes the goal disk left the demo's truck 0.31 m from the goal, beside a 0.25 m disk,
-    # with no forward arc closer (README, session 15). 0: the paper's rule.
+    # with no forward arc closer (README, session 15). 0: the paper's rule. Session 16: no
+    # measurable effect (docs/algorithms-notes.md, "The goal disk in the plan").
     goal_margin: float = field(default=0.0, metadata=param(
         "the plan counts as reaching the goal (and stops costing) only within goal_radius - goal_margin of it, so "
         "it aims this far inside the goal disk; the navigator's arrival test stays goal_radius (0: the paper's)",
