@@ -15,7 +15,7 @@ import pytest
 
 from uge_mpc_ros.controllers import make_controller
 from uge_mpc_ros.cost import (
-    BrakingTerm, CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms, evaluate_terms,
+    ApproachTerm, BrakingTerm, CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms, evaluate_terms,
     trajectory_cost, trajectory_rules,
 )
 from uge_mpc_ros.costmap import CircleFootprint, Costmap, InflationConfig
@@ -176,6 +176,17 @@ def test_time_term_charges_every_counted_state_so_reaching_sooner_pays() -> None
     np.testing.assert_allclose(plain.total, [12.0, 11.0], rtol=1e-12)
 
 
+def test_approach_term_charges_the_planned_speed_above_the_navigators_cap() -> None:
+    """Goal (1.05, 0), decel 2 m/s^2, weight 10. u_0 = 3 m/s sent from x = 0.05 (d = 1, cap
+    sqrt(2 x 2 x 1) = 2): (3 - 2)^2 x 10 = 10 at state 1. u_1 = 1 m/s from x = 0.55 (d = 0.5,
+    cap sqrt(2) = 1.41): nothing. A reversing -3 m/s from x = 0.05 costs as +3 does."""
+    inputs_ = inputs(np.array([states_at(0.05, 0.55, 0.65)[0], states_at(0.05, 0.55, 0.65)[0]]), strip(),
+                     goal=(1.05, 0.0), controls=[[[3.0, 0.0], [1.0, 0.0]], [[-3.0, 0.0], [0.0, 0.0]]])
+    values = ApproachTerm(10.0, decel=2.0).values(inputs_)
+    np.testing.assert_allclose(values, [[0.0, 10.0, 0.0], [0.0, 10.0, 0.0]], atol=1e-12)
+    assert not ApproachTerm(10.0).values(inputs_).any()  # no braking limit: no cap, nothing
+
+
 def test_time_term_is_the_same_for_every_plan_that_misses_the_goal() -> None:
     rows = np.array([states_at(0.05, 0.15, 0.25)[0], states_at(0.05, 0.35, 0.55)[0]])
     goal, controls = np.array([5.0, 0.0]), np.zeros((2, 2, 2))
@@ -202,7 +213,7 @@ def test_total_and_breakdown_on_a_three_step_trajectory_through_a_marked_cell() 
                              config, np.ones(2), np.zeros(2), breakdown=True)
     shares = result.breakdown(0)
     assert shares == pytest.approx({"obstacle": 150000.0, "goal": 37.0, "smoothness": 2.0, "braking": 0.0,
-                              "monitor": 0.0, "time": 0.0}, rel=1e-12)
+                              "monitor": 0.0, "time": 0.0, "approach": 0.0}, rel=1e-12)
     assert result.total[0] == pytest.approx(150039.0, rel=1e-12)
     assert result.collided[0] and not result.reached[0] and result.end_index[0] == 3
 
@@ -302,7 +313,7 @@ def test_random_batches_match_the_reference(seed: int, lambda_u: float) -> None:
 def test_cost_terms_follow_the_config() -> None:
     terms = cost_terms(CostConfig(lambda_obs=5.0, lambda_dist=2.0, lambda_u=1.5, c_collided=9.0,
                                   goal_distance="geodesic"), np.array([1.0, 2.0]))
-    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking", "monitor", "time"]
+    assert [t.name for t in terms] == ["obstacle", "goal", "smoothness", "braking", "monitor", "time", "approach"]
     assert (terms[0].weight, terms[0].c_collided) == (5.0, 9.0)
     assert (terms[1].weight, terms[1].distance) == (2.0, "geodesic")
     assert terms[2].weight == 1.5 and terms[2].scale.tolist() == [1.0, 2.0]
@@ -319,13 +330,13 @@ def test_the_plan_carries_its_cost_per_term(method: str) -> None:
     cost = CostConfig(lambda_u=5.0)
     controller = make_controller(method, cost=cost, horizon=20, sample_budget=256, seed=3)
     plan = controller.step(np.zeros(3), cm, np.array([4.0, 0.0]))
-    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor", "time"}
+    assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor", "time", "approach"}
     assert sum(plan.cost_terms.values()) == pytest.approx(plan.cost, rel=1e-12)
     assert not plan.collided and not plan.reached
     assert plan.cost_terms["obstacle"] == pytest.approx(cost.lambda_obs * cm.footprint_cost(plan.states).sum(), rel=1e-12)
     assert plan.cost_terms["obstacle"] > 0 and plan.cost_terms["smoothness"] > 0
     keys = cost_term_values(plan)
-    assert sorted(keys) == ["cost_braking", "cost_goal", "cost_monitor", "cost_obstacle", "cost_smoothness",
-                            "cost_time"]
+    assert sorted(keys) == ["cost_approach", "cost_braking", "cost_goal", "cost_monitor", "cost_obstacle",
+                            "cost_smoothness", "cost_time"]
     assert float(keys["cost_obstacle"]) == pytest.approx(plan.cost_terms["obstacle"], rel=1e-5)
     assert cost_term_values(None) == {}

@@ -50,7 +50,7 @@ def test_the_plan_has_its_terms_and_they_add_up_to_its_cost(method: str) -> None
     c, cm = controller(method), wall_costmap()
     for _ in range(3):
         plan = c.step(np.zeros(3), cm, GOAL)
-        assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor", "time"}
+        assert set(plan.cost_terms) == {"obstacle", "goal", "smoothness", "braking", "monitor", "time", "approach"}
         assert sum(plan.cost_terms.values()) == pytest.approx(plan.cost, rel=1e-12)
         assert plan.cost_terms["obstacle"] > 0 and plan.cost_terms["goal"] > 0
 

@@ -31,9 +31,11 @@ VEHICLE = VehicleConfig()
 SOFT = 300.0  # a temperature at which the softmax is no arg-min here (costs are O(1e3) apart)
 START = np.zeros(3)
 # scene: (obstacle circles [x, y, r], goal). "behind": the goal behind on the left, an obstacle
-# ahead on the left; "near": a goal the samples reach; "blocked": an obstacle right in front.
+# ahead on the left; "near": a goal the samples reach; "blocked": an obstacle right in front;
+# "ahead": a goal 2 m straight on, nothing in the way (with a fast start the samples pass it at speed).
 SCENES = {"behind": ((1.5, 0.6, 0.4), (-2.0, 1.0)), "near": ((1.5, 0.6, 0.4), (0.8, -0.3)),
-          "blocked": ((1.5, 0.0, 0.3), (-2.0, 1.0))}
+          "blocked": ((1.5, 0.0, 0.3), (-2.0, 1.0)),
+          "ahead": ((5.0, 3.0, 0.3), (2.0, 0.0))}
 
 # Small horizons and budgets (fast); the counts that fill the budget are left at 0 so that the
 # budget itself reaches the rollouts.
@@ -52,7 +54,7 @@ def _costmap(name: str) -> Costmap:
 
 
 def scene(method: str, settings: dict, cost: CostConfig = CostConfig(), goal: str = "behind", steps: int = 1,
-          monitor_time: float = 0.0) -> tuple[Controller, Plan]:
+          monitor_time: float = 0.0, speed: float = 1.0) -> tuple[Controller, Plan]:
     """The controller of ``method`` with BASE + ``settings`` after ``steps`` MPC steps (1: one
     ``optimise``) from a warm start of 1 m/s straight on, at the origin of the scenario; with
     ``monitor_time`` > 0 it holds a collision monitor's stopping rule of that reaction time (as
@@ -61,7 +63,9 @@ def scene(method: str, settings: dict, cost: CostConfig = CostConfig(), goal: st
     controller = make_controller(method, VEHICLE, cost, **values)
     if monitor_time > 0:
         controller.stopping_rule = CommandStage(VEHICLE, 0.1, controller.config.dt, monitor_time).rule
-    controller.reset(np.tile([1.0, 0.0], (values["horizon"], 1)))
+    controller.reset(np.tile([speed, 0.0], (values["horizon"], 1)))
+    if speed > 1.0:  # under way: the actuator limits start from this speed
+        controller.set_command_in_effect(np.array([speed, 0.0]))
     plan = None
     costmap, target = _costmap(goal), np.array(SCENES[goal][1])
     for _ in range(steps - 1):
@@ -100,6 +104,7 @@ class Change:
     needs: str = ""  # a precondition on the base run (PRECONDITIONS), so the branch is really taken
     cost_context: dict = field(default_factory=dict)  # other cost settings the term needs, in both runs
     monitor_time: float = 0.0  # the collision monitor's reaction time handed to the controller (0: none)
+    speed: float = 1.0  # m/s of the warm start (and, above 1, of the command in effect)
 
 
 # Keys: a field name (every method that has it) or "<method>.<field>" (that method only, first).
@@ -166,6 +171,8 @@ COST_CHANGES: dict[str, Change] = {
     "lambda_u": Change((50.0,)),
     "lambda_brake": Change((100.0,)),
     "lambda_time": Change((20.0,), goal="near", why="only plans that reach the goal within the horizon differ"),
+    "lambda_approach": Change((1e3,), goal="ahead", speed=3.0,
+                              why="only speeds above sqrt(2 max_decel d) near the goal pay: a truck under way"),
     "c_collided": Change((10.0, 1e5), goal="blocked", context={"temperature": 1e6},
                          why="only a colliding sample pays it: its weight must not round to 0"),
     "goal_radius": Change((0.8,), goal="near", why="a sample must come within the larger radius"),
@@ -226,11 +233,11 @@ def test_every_cost_setting_reaches_the_plan(method: str, name: str) -> None:
     change = COST_CHANGES[name]
     context = {"temperature": SOFT, **change.context}  # every sample's cost weighs in the plan
     _, base = scene(method, context, CostConfig(**change.cost_context), goal=change.goal,
-                    monitor_time=change.monitor_time)
+                    monitor_time=change.monitor_time, speed=change.speed)
     for value in change.values:
         assert getattr(CostConfig(**change.cost_context), name) != value
         controller, plan = scene(method, context, CostConfig(**{**change.cost_context, name: value}),
-                                 goal=change.goal, monitor_time=change.monitor_time)
+                                 goal=change.goal, monitor_time=change.monitor_time, speed=change.speed)
         assert getattr(controller.cost_config, name) == value
         assert _differs(base.controls, plan.controls), f"{method}: cost {name}={value!r} changed nothing"
 

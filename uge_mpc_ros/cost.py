@@ -20,7 +20,10 @@ In the spirit of Nav2's critics (without plugin loading), each part is a term th
   monitor would brake (its stopping path meets a mapped obstacle; not in the paper, 0 in its
   tables): the plan picks a first command the monitor passes where one is at hand;
 - :class:`TimeTerm`: lambda_time at every state (not in the paper, 0 in its tables): with the
-  goal stop, reaching the goal within the horizon pays lambda_time per state it saves.
+  goal stop, reaching the goal within the horizon pays lambda_time per state it saves;
+- :class:`ApproachTerm`: lambda_approach times the squared planned speed above the navigator's
+  goal-approach cap (not in the paper, 0 in its tables): plans slow down near the goal as the
+  published commands will.
 
 The trajectory-level rules (:func:`trajectory_rules`: the collision latch and the goal stop)
 are applied once, on top of all terms: from the first colliding state on each term takes its
@@ -75,6 +78,13 @@ class CostConfig:
     lambda_time: float = field(default=0.0, metadata=param(
         "cost of every planned state before the goal is reached (a time penalty: reaching the goal within the "
         "horizon pays lambda_time per state it saves; 0: off, the paper's)", range=(0.0, 1e9)))
+    # The navigator caps the speed near the goal at sqrt(2 max_decel d) after the plan is made, so
+    # the plan's pass by the goal was off by ~8 cm and the demo's truck missed the disk by 1.5 cm
+    # (docs/algorithms-notes.md, "The goal disk in the plan"): this term plans with the cap.
+    lambda_approach: float = field(default=0.0, metadata=param(
+        "weight of the planned speed above the navigator's goal-approach cap sqrt(2 max_decel d), squared (m^2/s^2), "
+        "so that plans slow down near the goal as the published commands will (0: off, the paper's)",
+        range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
     goal_radius: float = field(default=0.25, metadata=param(
@@ -99,7 +109,7 @@ class CostConfig:
 
     def __post_init__(self) -> None:
         for name in ("lambda_obs", "lambda_dist", "lambda_u", "lambda_brake", "lambda_monitor", "lambda_time",
-                     "c_collided"):
+                     "lambda_approach", "c_collided"):
             value = getattr(self, name)
             if not (value >= 0 and math.isfinite(value)):
                 raise ValueError(f"CostConfig.{name}={value!r} must be a finite number >= 0")
@@ -303,6 +313,30 @@ class TimeTerm:
         return None
 
 
+@dataclass(frozen=True)
+class ApproachTerm:
+    """lambda_approach max(0, |u_{t-1}[0]| - sqrt(2 decel d(x_{t-1})))^2 at state t (entry 0 is 0):
+    the planned speed above the cap the navigator puts on a command sent from x_{t-1}, d the
+    straight-line distance to the goal (the navigator's ``goal_approach``). Without a braking
+    limit (decel infinite) it adds nothing. Not latched."""
+
+    weight: float
+    decel: float = math.inf  # VehicleConfig.max_decel (m/s^2), the cap's
+    name: str = "approach"
+
+    def values(self, inputs: CostInputs) -> np.ndarray:
+        out = np.zeros(inputs.states.shape[:2])
+        if not (math.isfinite(self.decel) and self.decel > 0):
+            return out
+        cap = np.sqrt(2.0 * self.decel * inputs.straight[:, :-1])  # (B, T): at the state each control starts from
+        excess = np.maximum(np.abs(inputs.controls[..., 0]) - cap, 0.0)
+        out[:, 1:] = self.weight * excess ** 2
+        return out
+
+    def after_collision(self, values: np.ndarray, first_hit: np.ndarray) -> None:
+        return None
+
+
 def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
                braking_decel: float = math.inf, stopping: StoppingCheck | None = None) -> tuple[CostTerm, ...]:
     """The terms of ``config`` in the paper's order (the order their values are added in), then
@@ -313,7 +347,8 @@ def cost_terms(config: CostConfig, control_scale: np.ndarray | None = None,
             SmoothnessTerm(config.lambda_u, control_scale),
             BrakingTerm(config.lambda_brake, braking_decel),
             MonitorTerm(config.lambda_monitor, stopping, config.monitor_margin),
-            TimeTerm(config.lambda_time))
+            TimeTerm(config.lambda_time),
+            ApproachTerm(config.lambda_approach, braking_decel))
 
 
 # -- the trajectory-level rules ----------------------------------------------------------------
