@@ -81,6 +81,7 @@ class CostConfig:
     # The navigator caps the speed near the goal at sqrt(2 max_decel d) after the plan is made, so
     # the plan's pass by the goal was off by ~8 cm and the demo's truck missed the disk by 1.5 cm
     # (docs/algorithms-notes.md, "The goal disk in the plan"): this term plans with the cap.
+    # Session 16 at 100: 2 s later to the goal and more loops (same section); off.
     lambda_approach: float = field(default=0.0, metadata=param(
         "weight of the planned speed above the navigator's goal-approach cap sqrt(2 max_decel d), squared (m^2/s^2), "
         "so that plans slow down near the goal as the published commands will (0: off, the paper's)",
