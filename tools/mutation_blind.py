@@ -31,6 +31,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind9 ...   # the ninth round (session 13)
     .venv/bin/python tools/mutation_blind.py --list blind10 ...  # the tenth round (session 14)
     .venv/bin/python tools/mutation_blind.py --list blind11 ...  # the eleventh round (session 15)
+    .venv/bin/python tools/mutation_blind.py --list blind12 ...  # the twelfth round (session 16)
 """
 
 from __future__ import annotations
@@ -74,7 +75,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          "blind9": ("mutants_blind9", "mutation_blind9.json"),
          "blind10": ("mutants_blind10", "mutation_blind10.json"),
          # the eleventh round (session 15): core and navigator path, written blind by a helper
-         "blind11": ("mutants_blind11", "mutation_blind11.json")}
+         "blind11": ("mutants_blind11", "mutation_blind11.json"),
+         # the twelfth round (session 16): core and navigator path, written blind by a helper
+         "blind12": ("mutants_blind12", "mutation_blind12.json")}
 LIST_NAME = "blind"
 
 
