@@ -247,8 +247,14 @@ def load() -> dict:
     return {"mutants": []}
 
 
-# Mutants judged equivalent (no input tells them from the code): id -> why. None so far.
-EQUIVALENT: dict[str, str] = {}
+# Mutants judged equivalent (no input tells them from the code): id -> why.
+EQUIVALENT: dict[str, str] = {
+    "b12_stage_brake_out_forward_range": (
+        "braking out a recovery's reverse with the forward actuator gives the same command: the target "
+        "is already >= 0 there, ActuatorModel.feasible_step brings a previous command outside the range "
+        "back at the rate limits (the lower clip is min(lower, previous)), and a vehicle that reverses "
+        "itself has one actuator for both"),
+}
 
 
 def totals(data: dict) -> dict:
