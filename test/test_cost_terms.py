@@ -15,8 +15,8 @@ import pytest
 
 from uge_mpc_ros.controllers import make_controller
 from uge_mpc_ros.cost import (
-    ApproachTerm, BrakingTerm, CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms, evaluate_terms,
-    trajectory_cost, trajectory_rules,
+    ApproachTerm, BrakingTerm, CostConfig, CostInputs, GoalDistanceTerm, ObstacleTerm, SmoothnessTerm, cost_terms,
+    evaluate_terms, trajectory_cost, trajectory_rules,
 )
 from uge_mpc_ros.costmap import CircleFootprint, Costmap, InflationConfig
 from uge_mpc_ros.ros.node_status import cost_term_values
@@ -171,7 +171,8 @@ def test_time_term_charges_every_counted_state_so_reaching_sooner_pays() -> None
     with_time = trajectory_cost(rows, controls, strip(), goal, CostConfig(lambda_dist=10.0, lambda_time=2.0,
                                                                           goal_radius=0.15), breakdown=True)
     np.testing.assert_allclose(with_time.total, [20.0, 15.0], rtol=1e-12)
-    assert with_time.breakdown(0)["time"] == pytest.approx(8.0) and with_time.breakdown(1)["time"] == pytest.approx(4.0)
+    assert with_time.breakdown(0)["time"] == pytest.approx(8.0)
+    assert with_time.breakdown(1)["time"] == pytest.approx(4.0)
     plain = trajectory_cost(rows, controls, strip(), goal, CostConfig(lambda_dist=10.0, goal_radius=0.15))
     np.testing.assert_allclose(plain.total, [12.0, 11.0], rtol=1e-12)
 

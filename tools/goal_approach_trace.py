@@ -42,7 +42,8 @@ def trace(bag: str, overrides: dict | None, count: int) -> list[str]:
              f"{first if first < len(captured) else 'none'}"]
     for i in range(max(0, first - count), min(len(captured), first + 2)):
         cycle, goal = captured[i]
-        line = f"{i:4d} {cycle.status:11s} d={cycle.goal_distance:.3f} cmd=({cycle.command[0]:.2f}, {cycle.command[1]:+.2f})"
+        line = (f"{i:4d} {cycle.status:11s} d={cycle.goal_distance:.3f} "
+                f"cmd=({cycle.command[0]:.2f}, {cycle.command[1]:+.2f})")
         if cycle.pose is not None and goal is not None:
             ahead = goal - cycle.pose[:2]
             c, s = np.cos(cycle.pose[2]), np.sin(cycle.pose[2])

@@ -2,9 +2,9 @@
 
 J = sum_{t <= end} C_state(x_t) + lambda_u sum_{t < end} C_u(u_t), where ``end`` is the first
 state inside the goal region (radius ``goal_radius - goal_margin``: cost accumulation stops there;
-its C_state is the terminal cost) or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal|| before the first colliding
-state, and lambda_obs C_collided + lambda_dist d_c from it on, with d_c frozen at that state.
-The distance is the paper's straight line, or with ``goal_distance="geodesic"`` the cost-to-go
+its C_state is the terminal cost) or T. C_state is lambda_obs C_obs + lambda_dist ||p_t - p_goal||
+before the first colliding state, and lambda_obs C_collided + lambda_dist d_c from it on, with d_c
+frozen at that state. The distance is the paper's straight line, or with ``goal_distance="geodesic"`` the cost-to-go
 through the costmap (cost_to_go.py); the goal test is always the straight line.
 
 In the spirit of Nav2's critics (without plugin loading), each part is a term that returns a
