@@ -84,7 +84,8 @@ class CostConfig:
     # Session 16 at 100: 2 s later to the goal and more loops (same section); off.
     lambda_approach: float = field(default=0.0, metadata=param(
         "weight of the planned speed above the navigator's goal-approach cap sqrt(2 max_decel d), squared (m^2/s^2), "
-        "so that plans slow down near the goal as the published commands will (0: off, the paper's)",
+        "so that plans slow down near the goal as the published commands will; the navigator caps only with "
+        "goal_approach and vehicle.actuator_limits on, the term charges whenever it is set (0: off, the paper's)",
         range=(0.0, 1e9)))
     c_collided: float = field(default=1e3, metadata=param(
         "obstacle cost of a collided state (latched)", range=(0.0, 1e9)))
