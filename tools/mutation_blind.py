@@ -32,6 +32,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind10 ...  # the tenth round (session 14)
     .venv/bin/python tools/mutation_blind.py --list blind11 ...  # the eleventh round (session 15)
     .venv/bin/python tools/mutation_blind.py --list blind12 ...  # the twelfth round (session 16)
+    .venv/bin/python tools/mutation_blind.py --list blind13 ...  # the thirteenth round (session 17)
 """
 
 from __future__ import annotations
@@ -77,7 +78,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the eleventh round (session 15): core and navigator path, written blind by a helper
          "blind11": ("mutants_blind11", "mutation_blind11.json"),
          # the twelfth round (session 16): core and navigator path, written blind by a helper
-         "blind12": ("mutants_blind12", "mutation_blind12.json")}
+         "blind12": ("mutants_blind12", "mutation_blind12.json"),
+         # the thirteenth round (session 17): core and navigator path, written blind by a helper
+         "blind13": ("mutants_blind13", "mutation_blind13.json")}
 LIST_NAME = "blind"
 
 
