@@ -261,7 +261,9 @@ def _run(controller, scene, steps: int = 4) -> list[np.ndarray]:
             if extra is not None:
                 out.append(extra)
         state = plan.states[2]
-    out.append(np.array(controller.rng.bit_generator.state["state"]["state"], dtype=object))  # same draws
+    # Same draws: the stream continues at the same variate (taken as the controller takes it, so
+    # what a threaded controller drew ahead for its next step counts as not yet drawn).
+    out.append(controller.white_noise((2,)))
     return out
 
 
@@ -405,9 +407,10 @@ def test_noise_drawn_ahead_is_the_generators_own_stream():
 
 
 def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(cluttered, monkeypatch):
-    """With 2 threads the helper draws every noise chunk of the step but the first iteration's,
-    one ahead of its use (the comparison with the reference above then covers it); nothing is
-    left over, and a reseed drops the read-ahead."""
+    """With 2 threads the first step's helper draws every noise chunk but the first iteration's,
+    one ahead of its use; at the end of each step it draws the next step's chunks, which that step
+    consumes instead of drawing (the comparison with the reference above covers the numbers); a
+    reseed drops the read-ahead."""
     import threading
 
     from uge_mpc_ros.controllers import noise_ahead, uge
@@ -416,9 +419,9 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
         pytest.skip("numba has one thread only")
     drawn = []
     real = noise_ahead.NoiseAhead.schedule
-    def recorded(self, counts):
-        drawn.append(list(counts))
-        return real(self, counts)
+    def recorded(self, counts, here=0):
+        drawn.append((list(counts), here))
+        return real(self, counts, here)
 
     monkeypatch.setattr(noise_ahead.NoiseAhead, "schedule", recorded)
     kernels.set_threads(2)
@@ -426,16 +429,75 @@ def test_a_threaded_uge_step_draws_its_noise_ahead_and_consumes_exactly_it(clutt
         controller = _uge(2048, seed=1, horizon=80)
         costmap, start, goal = cluttered
         controller.step(start, costmap, goal[:2])
+        noise_ahead._drain_before_fork()  # the helper done: the next step takes no chunk back
         controller.step(start, costmap, goal[:2])
         small = _uge(512, seed=1, horizon=40)
-        small.step(start, costmap, goal[:2])  # its draws are below READ_AHEAD_MIN: none ahead
+        small.step(start, costmap, goal[:2])  # per draw below READ_AHEAD_MIN, per step above it
     finally:
         kernels.set_threads(1)
-    cfg = controller.config
+    cfg, small_cfg = controller.config, small.config
     chunk = (cfg.num_particles - 1) * cfg.candidates * 80 * 2
-    assert chunk >= uge.READ_AHEAD_MIN > (small.config.num_particles - 1) * small.config.candidates * 40 * 2
-    assert drawn == ([[chunk]] * (cfg.iterations - 1) + [[cfg.mppi_samples * 160]]) * 2  # one draw ahead
-    assert controller._noise_ahead.idle()
+    next_step = [(cfg.num_particles - 1) * 160] + [chunk] * cfg.iterations + [cfg.mppi_samples * 160]
+    small_step = ([(small_cfg.num_particles - 1) * 80] + [(small_cfg.num_particles - 1) * small_cfg.candidates * 80]
+                  * small_cfg.iterations + [small_cfg.mppi_samples * 80])
+    assert small_step[1] < uge.READ_AHEAD_MIN <= sum(small_step) and chunk >= uge.READ_AHEAD_MIN
+    assert controller.step_draws() == next_step and small.step_draws() == small_step
+    one_ahead = [([chunk], 0)] * (cfg.iterations - 1) + [([cfg.mppi_samples * 160], 0)]
+    assert drawn == one_ahead + [(next_step, 1), (next_step, 1), (small_step, 1)]  # the first draw here
+    assert not controller._noise_ahead.idle()  # the third step's noise, drawn ahead
     assert any(t.name.startswith("uge-noise-ahead") for t in threading.enumerate())
     controller.reset(seed=4)
     assert controller._noise_ahead is None
+
+
+def _blocked_helper():
+    """Occupy the read-ahead's one helper thread until the returned event is set."""
+    import threading
+
+    from uge_mpc_ros.controllers import noise_ahead
+
+    release = threading.Event()
+    blocker = noise_ahead._executor().submit(release.wait, 30.0)
+    return release, blocker
+
+
+def test_a_take_never_waits_for_chunks_the_helper_has_not_started():
+    """The helper busy elsewhere: the take withdraws the queued chunks and draws them itself,
+    in the stream's order, without waiting."""
+    from uge_mpc_ros.controllers.noise_ahead import NoiseAhead
+
+    release, blocker = _blocked_helper()
+    try:
+        ahead = NoiseAhead(np.random.default_rng(5))
+        ahead.schedule([4, 6, 3])
+        taken = [ahead.take(k) for k in (5, 8)]
+        assert not blocker.done()  # the take did not wait for the helper
+        assert ahead.idle()
+        ahead.schedule([3, 4], here=1)  # the first chunk drawn on this thread, the second queued
+        assert ahead._chunks[0].done() and not ahead._chunks[1].done()
+        taken.append(ahead.take(7))
+        assert not blocker.done() and ahead.idle()
+    finally:
+        release.set()
+    assert np.array_equal(np.concatenate(taken), np.random.default_rng(5).standard_normal(20))
+
+
+def test_a_fork_waits_for_the_chunks_being_drawn():
+    """A child forked while the helper has chunks queued inherits them drawn (its copy of the
+    helper thread does not exist); the child takes the generator's stream from them."""
+    import os
+    import threading
+
+    from uge_mpc_ros.controllers.noise_ahead import NoiseAhead
+
+    release, _ = _blocked_helper()
+    ahead = NoiseAhead(np.random.default_rng(8))
+    ahead.schedule([5, 5])
+    threading.Timer(0.3, release.set).start()  # the fork's wait ends when the helper is free
+    pid = os.fork()
+    if pid == 0:  # the child: exit code 0 only if the chunks arrived drawn and in order
+        ok = all(f.done() for f in ahead._chunks)
+        ok = ok and np.array_equal(ahead.take(10), np.random.default_rng(8).standard_normal(10))
+        os._exit(0 if ok else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0

@@ -6,6 +6,12 @@ time from the bit stream and carries nothing between calls, so n variates taken 
 drawn ahead in chunks are exactly the n variates a call of size n would have returned: the same
 numbers, drawn earlier, on a helper thread (numpy releases the GIL while it fills) while the
 calling thread runs the kernels. The read-ahead is bounded by what the caller schedules.
+
+The calling thread never waits for queued work: a take that finds its chunk not drawn yet
+withdraws the chunks the helper has not started (newest first, so what the helper draws stays a
+prefix of the stream) and draws their share itself; it waits only for the chunk being drawn. A
+fork waits for the helper's queue first (``os.register_at_fork``), so a child inherits finished
+chunks and a generator that no thread holds.
 """
 
 from __future__ import annotations
@@ -29,6 +35,18 @@ def _executor() -> ThreadPoolExecutor:
     return _pool
 
 
+def _drain_before_fork() -> None:
+    """Wait until the helper has drawn everything queued (its queue is FIFO: a no-op after it)."""
+    if _pool is not None and _pool_pid == os.getpid():
+        try:
+            _pool.submit(int).result()
+        except RuntimeError:  # the interpreter is shutting down: the pool takes no work, has none left
+            pass
+
+
+os.register_at_fork(before=_drain_before_fork)
+
+
 class NoiseAhead:
     """A read-ahead buffer over one generator's standard normal stream. While chunks are pending,
     only this object may draw from ``rng``."""
@@ -39,12 +57,18 @@ class NoiseAhead:
         self._current = np.empty(0)
         self._pos = 0
 
-    def schedule(self, counts: list[int]) -> None:
-        """Draw chunks of these sizes next, in order, on the helper thread."""
+    def schedule(self, counts: list[int], here: int = 0) -> None:
+        """Draw chunks of these sizes next, in order: the first ``here`` on the calling thread now
+        (what will be wanted before the helper could have woken up), the rest on the helper."""
         pool = _executor()
-        for count in counts:
+        for i, count in enumerate(counts):
             if count > 0:
-                self._chunks.append(pool.submit(self.rng.standard_normal, int(count)))
+                if i < here:
+                    drawn: Future = Future()
+                    drawn.set_result(self.rng.standard_normal(int(count)))
+                    self._chunks.append(drawn)
+                else:
+                    self._chunks.append(pool.submit(self.rng.standard_normal, int(count)))
 
     def idle(self) -> bool:
         """Nothing drawn ahead is left: taking draws directly from the generator."""
@@ -55,7 +79,7 @@ class NoiseAhead:
         if self.idle():
             return self.rng.standard_normal(count)
         if self._pos == len(self._current) and self._chunks:
-            self._current, self._pos = self._chunks.popleft().result(), 0
+            self._current, self._pos = self._next_chunk(), 0
         if self._pos == 0 and len(self._current) == count:  # the scheduled chunk itself: no copy
             out, self._current = self._current, np.empty(0)
             return out
@@ -66,9 +90,19 @@ class NoiseAhead:
                 if not self._chunks:
                     out[filled:] = self.rng.standard_normal(count - filled)
                     return out
-                self._current, self._pos = self._chunks.popleft().result(), 0
+                self._current, self._pos = self._next_chunk(), 0
             k = min(count - filled, len(self._current) - self._pos)
             out[filled:filled + k] = self._current[self._pos:self._pos + k]
             filled += k
             self._pos += k
         return out
+
+    def _next_chunk(self) -> np.ndarray:
+        """The oldest pending chunk, drawn. If the helper has not finished it, the chunks it has not
+        started are withdrawn (newest first: the helper then draws none after a withdrawn one); the
+        caller draws their variates from the generator directly, after the rest, in the same order.
+        Empty when every chunk was withdrawn."""
+        if not self._chunks[0].done():
+            while self._chunks and self._chunks[-1].cancel():
+                self._chunks.pop()
+        return self._chunks.popleft().result() if self._chunks else np.empty(0)

@@ -227,6 +227,34 @@ class UgeMpc(Controller):
         if self._noise_ahead.idle():
             self._noise_ahead.schedule([count])
 
+    def step_draws(self) -> list[int]:
+        """The sizes of one step's standard-normal draws, in order: the initial particles' (unless
+        persistent particles replace them), each iteration's candidates, the MPPI samples (one
+        draw or, refining two ways, two of the same total)."""
+        cfg: UgeConfig = self.config
+        per_sample = cfg.horizon * 2
+        n, kept = cfg.num_particles, self._kept
+        draws = [] if cfg.persistent and kept is not None and kept.shape == (n - 1, cfg.horizon, 2) \
+            else [(n - 1) * per_sample]
+        draws += [(n - 1) * cfg.candidates * per_sample] * cfg.separation_iterations
+        return draws + [cfg.mppi_samples * per_sample]
+
+    def _draw_next_step_ahead(self) -> None:
+        """With kernel threads, the next step's noise is drawn on the helper thread between steps
+        (in the node, during the rest of the control period; back to back, while this thread
+        starts the next step): the same numbers in the same order (noise_ahead.py). Its first draw
+        (the initial particles', small) is made here, so that a step that follows at once does not
+        find the helper still waking up and take every chunk back."""
+        if kernels.get_threads() <= 1 or not self._own_noise():
+            return
+        draws = self.step_draws()
+        if sum(draws) < READ_AHEAD_MIN:
+            return
+        if self._noise_ahead is None or self._noise_ahead.rng is not self.rng:
+            self._noise_ahead = NoiseAhead(self.rng)
+        if self._noise_ahead.idle():
+            self._noise_ahead.schedule(draws, here=1)
+
     def _separation_shape(self) -> tuple[str, np.ndarray]:
         """(shape, std) of the separation's perturbations: std = separation_gain x noise_std (the
         progress boost's noise_std included); the defaults are the method's own (shape, std)."""
@@ -306,6 +334,7 @@ class UgeMpc(Controller):
             out = mppi_update(self, state, particles[best], costmap, goal, cfg.mppi_samples,
                               nominal_cost=float(costs[best]))
         self.nominal = self.feasible(out["mean"])
+        self._draw_next_step_ahead()
         return {"candidates": means, "candidate_costs": costs, "candidate_covariances": covs,
                 "best_particle": best, "refined_particle": refined, "particle_controls": particles}
 
