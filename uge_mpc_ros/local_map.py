@@ -179,8 +179,9 @@ class RollingCostmap:
         col = np.floor(x / res).astype(np.int64) - self.origin_cell[0]
         row = np.floor(y / res).astype(np.int64) - self.origin_cell[1]
         inside = (col >= 0) & (col < n) & (row >= 0) & (row < n)
-        flat = np.unique(row[inside] * n + col[inside])
-        self.log_odds.ravel()[flat] += amount
+        touched = np.zeros(n * n, dtype=bool)  # a mark per cell, not np.unique's sort (~1 ms a scan)
+        touched[row[inside] * n + col[inside]] = True
+        self.log_odds[touched.reshape(n, n)] += amount
 
     def clear(self) -> None:
         self.log_odds[:] = 0.0
