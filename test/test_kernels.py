@@ -58,3 +58,34 @@ def test_footprint_kernel_matches_numpy_lookup():
     states[:5] = np.nan
     np.testing.assert_array_equal(cm.footprint_cost(states.reshape(40, 100, 3)),
                                   cm.footprint_cost_numpy(states.reshape(40, 100, 3)))
+
+
+def test_ray_kernel_clears_the_cells_of_the_numpy_reference():
+    """The local map's compiled clearing marks exactly the cells of the numpy reference: beams
+    with returns (near and far), without (inf, beyond range_max), invalid (NaN, below range_min),
+    from poses near the window border, with a mounted LiDAR."""
+    from uge_mpc_ros.frames import PlanarMount
+    from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+
+    rng = np.random.default_rng(11)
+    for trial in range(12):
+        grid = RollingCostmap(LocalMapConfig(size=8.0 + trial, resolution=0.05 + 0.01 * (trial % 3)))
+        pose = np.array([rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-np.pi, np.pi)])
+        grid._recentre(pose[0] + rng.uniform(-3, 3), pose[1] + rng.uniform(-3, 3))  # off-centre window
+        ranges = rng.uniform(0.0, 12.0, 360)
+        ranges[rng.random(360) < 0.1] = np.inf
+        ranges[rng.random(360) < 0.05] = np.nan
+        mount = PlanarMount(x=0.3, y=-0.1, yaw=0.2) if trial % 2 else PlanarMount.forward(0.0)
+        sx, sy = mount.origin(pose)
+        angles = mount.world_angles(pose[2], -np.pi + (2 * np.pi / 360) * np.arange(360))
+        res, range_max = grid.config.resolution, 10.0
+        hit = np.isfinite(ranges) & (ranges >= 0.15) & (ranges <= range_max)
+        no_return = np.isposinf(ranges) | (np.isfinite(ranges) & (ranges > range_max))
+        free_len = np.minimum(np.where(hit, ranges - res, np.where(no_return, range_max, 0.0)), range_max)
+        cos, sin = np.cos(angles), np.sin(angles)
+        end_x, end_y = sx + cos * np.where(hit, ranges, 0.0), sy + sin * np.where(hit, ranges, 0.0)
+        steps = np.arange(0.0, range_max, 0.5 * res)
+        args = (sx, sy, cos, sin, free_len, hit, end_x, end_y, steps)
+        compiled, reference = grid._cleared(*args), grid._cleared_numpy(*args)
+        assert compiled.any(), trial  # rays cross the window
+        assert np.array_equal(compiled, reference), trial

@@ -754,3 +754,33 @@ def grid_dijkstra(blocked, seed_cells, seed_dist, steps, via, step_cost, out):
                     head[nb] = used
                     used += 1
     return out
+
+
+# -- the local map's cleared cells (one serial pass over the beams) ------------------------------
+@njit(cache=True, nogil=True, fastmath=False)
+def mark_rays(sx, sy, cos, sin, free_len, hit, end_x, end_y, steps, res, origin_col, origin_row, n, touched):
+    """Mark (touched, n*n bool, flat row-major) every window cell a ray's samples fall in: beam b
+    samples sx + cos[b] * steps[k] for steps[k] <= free_len[b] (none if free_len[b] <= 0), skipping,
+    on a return's beam within half a cell of its free length, a sample in the return's own cell.
+    The arithmetic of local_map.RollingCostmap._cleared_numpy (the reference), operation for
+    operation, so the cells are the same."""
+    for b in range(cos.shape[0]):
+        free = free_len[b]
+        if not free > 0.0:
+            continue
+        near_end = free - 0.5 * res
+        end_col = math.floor(end_x[b] / res)
+        end_row = math.floor(end_y[b] / res)
+        for k in range(steps.shape[0]):
+            s = steps[k]
+            if not s <= free:
+                break  # steps increase
+            fc = math.floor((sx + cos[b] * s) / res)
+            fr = math.floor((sy + sin[b] * s) / res)
+            if hit[b] and s > near_end and fc == end_col and fr == end_row:
+                continue
+            col = int(fc) - origin_col
+            row = int(fr) - origin_row
+            if 0 <= col < n and 0 <= row < n:
+                touched[row * n + col] = True
+    return touched

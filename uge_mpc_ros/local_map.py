@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kernels
 from .costmap import CircleFootprint, Costmap, InflationConfig
 from .dynamics import VehicleConfig
 from .frames import PlanarMount
@@ -141,20 +142,13 @@ class RollingCostmap:
         # Clearing: free space up to (not including) each return, or to range_max for no return.
         free_len = np.where(hit, ranges - res, np.where(no_return & cfg.clear_on_no_return, range_max, 0.0))
         free_len = np.minimum(free_len, range_max)
-        steps = np.arange(0.0, range_max, 0.5 * res)
-        along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
         cos, sin = np.cos(angles), np.sin(angles)
-        px = sx + cos[:, None] * steps[None, :]
-        py = sy + sin[:, None] * steps[None, :]
         hit_range = np.where(hit, ranges, 0.0)  # the returns' end points (0 m for the other beams)
         end_x, end_y = sx + cos * hit_range, sy + sin * hit_range
-        # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
-        # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
-        b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
-        own = (np.floor(px[b, k] / res) == np.floor(end_x[b] / res)) & (
-            np.floor(py[b, k] / res) == np.floor(end_y[b] / res))
-        along[b[own], k[own]] = False
-        self._add(px[along], py[along], cfg.miss_log_odds)
+        steps = np.arange(0.0, range_max, 0.5 * res)  # the samples along a ray
+        cleared = (self._cleared_numpy if not kernels.HAVE_NUMBA else self._cleared)(
+            sx, sy, cos, sin, free_len, hit, end_x, end_y, steps)
+        self.log_odds[cleared] += cfg.miss_log_odds
         if stats.hits:
             self._add(end_x[hit], end_y[hit], cfg.hit_log_odds)  # applied after the misses, so a return wins
         np.clip(self.log_odds, cfg.min_log_odds, cfg.max_log_odds, out=self.log_odds)
@@ -173,15 +167,42 @@ class RollingCostmap:
             by = mount.y + ranges * np.sin(angles)
             return np.isfinite(ranges) & (np.abs(bx) < half_l) & (np.abs(by) < half_w)
 
-    def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
-        """Add ``amount`` once to every window cell touched by the points."""
+    def _cleared(self, sx, sy, cos, sin, free_len, hit, end_x, end_y, steps) -> np.ndarray:
+        """(n, n) bool: the window cells the rays clear (compiled; ``_cleared_numpy`` is the reference)."""
+        res, n = self.config.resolution, self.config.cells
+        touched = np.zeros(n * n, dtype=bool)
+        kernels.mark_rays(float(sx), float(sy), cos, sin, free_len, hit, end_x, end_y, steps, res,
+                          int(self.origin_cell[0]), int(self.origin_cell[1]), n, touched)
+        return touched.reshape(n, n)
+
+    def _cleared_numpy(self, sx, sy, cos, sin, free_len, hit, end_x, end_y, steps) -> np.ndarray:
+        """(n, n) bool: the cells of every ray's samples (at ``steps`` along it) up to its free length,
+        not a return's own cell."""
+        res = self.config.resolution
+        along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
+        px = sx + cos[:, None] * steps[None, :]
+        py = sy + sin[:, None] * steps[None, :]
+        # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
+        # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
+        b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
+        own = (np.floor(px[b, k] / res) == np.floor(end_x[b] / res)) & (
+            np.floor(py[b, k] / res) == np.floor(end_y[b] / res))
+        along[b[own], k[own]] = False
+        return self._touched(px[along], py[along])
+
+    def _touched(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(n, n) bool: the window cells the points (x, y) fall in."""
         res, n = self.config.resolution, self.config.cells
         col = np.floor(x / res).astype(np.int64) - self.origin_cell[0]
         row = np.floor(y / res).astype(np.int64) - self.origin_cell[1]
         inside = (col >= 0) & (col < n) & (row >= 0) & (row < n)
-        touched = np.zeros(n * n, dtype=bool)  # a mark per cell, not np.unique's sort (~1 ms a scan)
-        touched[row[inside] * n + col[inside]] = True
-        self.log_odds[touched.reshape(n, n)] += amount
+        touched = np.zeros((n, n), dtype=bool)  # a mark per cell, not np.unique's sort (~1 ms a scan)
+        touched[row[inside], col[inside]] = True
+        return touched
+
+    def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
+        """Add ``amount`` once to every window cell touched by the points."""
+        self.log_odds[self._touched(x, y)] += amount
 
     def clear(self) -> None:
         self.log_odds[:] = 0.0
