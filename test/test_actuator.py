@@ -87,3 +87,25 @@ def test_a_bad_limit_is_refused_with_its_name(name, value):
 def test_an_emergency_deceleration_softer_than_a_stop_is_refused():
     with pytest.raises(ValueError, match="emergency_decel=3.0 must be >= max_decel=4.0"):
         VehicleConfig(emergency_decel=3.0)
+
+
+def test_a_speed_cap_bounds_every_projected_speed_both_ways_and_lifts_exactly():
+    """cap_speed(c): |v| <= c in every projected sequence (forwards and, with reverse allowed,
+    backwards), the rate limits still from the command in effect; None: the vehicle's range again.
+    A cap that is no speed is refused with the reason."""
+    vehicle = VehicleConfig(allow_reverse=True, v_min=-2.0)
+    model = ActuatorModel(vehicle, 0.05, hold=2)
+    rng = np.random.default_rng(4)
+    controls = rng.normal(0.0, 3.0, (64, 40, 2))
+    free = model.project(controls, np.array([1.0, 0.0]))
+    assert np.abs(free[..., 0]).max() > 1.5  # without the cap the samples go faster
+    model.cap_speed(1.5)
+    capped = model.project(controls, np.array([1.0, 0.0]))
+    assert np.abs(capped[..., 0]).max() <= 1.5 and capped[..., 0].min() < -1.0 and capped[..., 0].max() > 1.0
+    assert all(violations(seq, np.array([1.0, 0.0]), vehicle, 0.05, 2) == [] for seq in capped)
+    model.cap_speed(None)
+    assert np.array_equal(model.project(controls, np.array([1.0, 0.0])), free)
+    assert model.lower[0] == vehicle.speed_low and model.upper[0] == vehicle.v_max
+    for bad in (-0.1, math.nan, math.inf):
+        with pytest.raises(ValueError, match="speed cap"):
+            model.cap_speed(bad)

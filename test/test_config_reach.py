@@ -464,6 +464,21 @@ def _nav_history(cfg: NavigatorConfig) -> bool:
     return nav.gate.pose_at(500 * MS) is not None
 
 
+def _nav_plan_within_cap(cfg: NavigatorConfig) -> bool:
+    """A cycle 1 m short of the goal, the truck at 3 m/s: is every speed of the plan within the goal
+    approach's cap sqrt(2 max_decel d) = 2.83 m/s (d = 1 m, max_decel 4 m/s^2)?"""
+    from navigator_fixtures import MS, scan
+
+    nav = _navigator(cfg)
+    nav.set_goal(np.array([1.0, 0.0]))
+    nav.stage.previous = np.array([3.0, 0.0])  # the command in effect: the plan starts from it
+    nav.on_odom(0, np.zeros(3), "odom")
+    nav.on_scan(0, scan())
+    c = nav.cycle(0)
+    cap = math.sqrt(2.0 * nav.settings.vehicle.max_decel * 1.0)
+    return bool(np.all(np.abs(c.plan.controls[:, 0]) <= cap + 1e-12))
+
+
 def _nav_recovery(cfg: NavigatorConfig) -> RecoveryConfig:
     return cfg.recovery  # the Navigator hands this to Recovery at every no-solution cycle (navigator.py)
 
@@ -484,6 +499,7 @@ NAVIGATOR: dict[str, Reach | CannotAlone] = {
     "safety_time": Reach(0.5, _nav_timing),
     "goal_approach": CannotAlone("the cap binds only at speed near the goal (many cycles)",
                                  "test_pinned_mutants.py::test_the_goal_approach_caps_the_speed_to_stop_at_max_decel_on_the_goal"),
+    "goal_approach_in_plan": Reach(True, _nav_plan_within_cap, lambda c: c.goal_approach_in_plan),
     "goal_tolerance": Reach(0.2, _nav_goal_kept, lambda c: ((5.0 if c.goal_tolerance > 0.1 else 5.1, 0.0),
                                                             0.0 if c.goal_yaw_tolerance > 0.1 else 0.1)),
     "goal_yaw_tolerance": Reach(0.2, _nav_goal_kept, lambda c: ((5.0 if c.goal_tolerance > 0.1 else 5.1, 0.0),

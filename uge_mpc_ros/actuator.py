@@ -22,6 +22,8 @@ inequalities), so a weighted average of projected samples (MPPI's update) stays 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from . import kernels
@@ -39,6 +41,7 @@ class ActuatorModel:
         self.hold = hold
         self.lower = np.array([vehicle.speed_low, -vehicle.max_steer])
         self.upper = np.array([vehicle.v_max, vehicle.max_steer])
+        self.speed_cap: float | None = None  # cap_speed's
         period = hold * self.dt
         if vehicle.actuator_limits:
             self.rates = np.array([vehicle.max_accel * period, vehicle.max_decel * period,
@@ -46,6 +49,19 @@ class ActuatorModel:
         else:
             self.rates = np.full(3, np.inf)
         self.step_rates = self.rates / hold  # per model step after the first block
+
+    def cap_speed(self, cap: float | None) -> None:
+        """|speed| <= ``cap`` (m/s, >= 0) in every projected sequence from now on, within the
+        vehicle's own range; None: that range again."""
+        lower, upper = self.vehicle.speed_low, self.vehicle.v_max
+        if cap is not None:
+            cap = float(cap)
+            if not (math.isfinite(cap) and cap >= 0.0):
+                raise ValueError(f"speed cap={cap!r} must be a finite speed >= 0 (m/s)")
+            lower, upper = max(lower, -cap), min(upper, cap)
+        self.speed_cap = cap
+        self.lower = np.array([lower, self.lower[1]])
+        self.upper = np.array([upper, self.upper[1]])
 
     def project(self, controls: np.ndarray, command: np.ndarray | None = None) -> np.ndarray:
         """Feasible copy of controls (..., T, 2) starting from ``command`` (2,) in effect now."""

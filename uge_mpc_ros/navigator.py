@@ -83,6 +83,12 @@ class NavigatorConfig:
     # (sqrt(2 a d)); off with the ideal actuator (nothing is rate limited there).
     goal_approach: bool = field(default=True, metadata=param(
         "cap the speed at sqrt(2 max_decel d) so that a stop ends at the goal"))
+    # Issue 11: the cap applied after the plan sends less speed than the plan assumed, so near the
+    # goal the truck drifts off the planned pass (docs/algorithms-notes.md, "The goal disk in the
+    # plan"). On: every sequence of the cycle's plan is held to this cycle's cap (its first control
+    # is then what the cap lets through). Off here: measured, not adopted.
+    goal_approach_in_plan: bool = field(default=False, metadata=param(
+        "with goal_approach: hold every planned speed of the cycle to the cap, so the plan knows it drives slower"))
     # A goal that moves less than this (position and, when both have one, heading) is the same
     # goal: the controller keeps its warm start and the reached latch (re-published goals).
     goal_tolerance: float = field(default=0.05, metadata=param(
@@ -438,6 +444,8 @@ class Navigator:
         status_of_goal = goal_status(self.goal, costmap)
         no_progress = self._check_progress(now_ns, distance)
         self.controller.set_command_in_effect(self.stage.previous)
+        cap = self._approach_cap(pose)
+        self.controller.set_speed_cap(cap if nav.goal_approach_in_plan else None)
         plan = self.controller.step(pose, costmap, self.goal)
         if cost_to_go.fallback_message(costmap):  # geodesic option: why it used the straight line
             self._faults.append(cost_to_go.fallback_message(costmap))
@@ -464,17 +472,22 @@ class Navigator:
                          goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                          pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                          no_progress=no_progress)
-        if nav.goal_approach and self.settings.vehicle.actuator_limits:
-            # The cost stops counting at the goal region, so plans arrive at full speed; cap the
-            # speed so that a stop at max_decel ends at the goal instead of metres past it.
+        if cap is not None:
             # Backwards too (vehicle.allow_reverse): min() alone let a reversing truck arrive at full
             # reverse speed and stop past the goal region.
-            cap = math.sqrt(2.0 * self.settings.vehicle.max_decel * float(np.hypot(*(pose[:2] - self.goal))))
             command = np.array([min(max(command[0], -cap), cap), command[1]])
         return Cycle(now_ns, DRIVING, command, rollouts=plan.rollouts, best_cost=plan.cost,
                      goal_distance=distance, clearance=clearance(costmap, pose), odom_stamp_ns=odom_ns,
                      pose=pose, plan=plan, costmap=costmap, goal_status=status_of_goal,
                      no_progress=no_progress)
+
+    def _approach_cap(self, pose: np.ndarray) -> float | None:
+        """The goal approach's speed cap at ``pose`` (None: no cap). The cost stops counting at the
+        goal region, so plans arrive at full speed; the cap lets a stop at max_decel end at the
+        goal instead of metres past it."""
+        if not (self.settings.navigator.goal_approach and self.settings.vehicle.actuator_limits):
+            return None
+        return math.sqrt(2.0 * self.settings.vehicle.max_decel * float(np.hypot(*(pose[:2] - self.goal))))
 
     def _reset_recovery(self) -> None:
         """A new goal or track: the recovery's attempts and the hold clock start over."""

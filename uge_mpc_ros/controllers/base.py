@@ -225,6 +225,17 @@ class Controller(ABC):
             raise ValueError(f"command in effect must be two finite numbers, got {command!r}")
         self.command_in_effect = command.copy()
 
+    def set_speed_cap(self, cap: float | None) -> None:
+        """|speed| <= ``cap`` in every sequence of the next steps (the navigator's goal approach
+        inside the plan: navigator.goal_approach_in_plan); None: the vehicle's range. Needs a model
+        with the truck's actuator projection (a cap of None is accepted by any model)."""
+        actuator = getattr(self.model, "actuator", None)
+        if actuator is None or not hasattr(actuator, "cap_speed"):
+            if cap is not None:
+                raise ValueError(f"{self.name}: the motion model {type(self.model).__name__} takes no speed cap")
+            return
+        actuator.cap_speed(cap)
+
     def feasible(self, controls: np.ndarray) -> np.ndarray:
         """Project controls (..., T, 2) onto the actuator limits from the command in effect."""
         return self.model.project(controls, self.command_in_effect)
