@@ -25,6 +25,11 @@ MAX_TILT = math.radians(2.0)  # scan plane tilt (rad) still treated as horizonta
 # lidar_offset / lidar_y parameters. A TF mount beyond it is no mount on the truck (a URDF in
 # millimetres puts a LiDAR 0.25 m ahead 250 m ahead: all it sees fused outside the local map).
 MAX_MOUNT_OFFSET = 10.0
+# The farthest position (m, |x| or |y|) an odometry pose or a goal may have. Beyond ~9e17 m the
+# local map's cell indices overflow int64 (a scan there raised OverflowError out of the cycle),
+# and from ~1e14 m float64 no longer resolves a centimetre (plans change with the offset); at
+# 1e9 m it still resolves 1e-7 m, and no odometry frame of a vehicle reaches it.
+MAX_POSITION_M = 1e9
 
 
 class FrameError(ValueError):

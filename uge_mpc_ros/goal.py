@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from .costmap import Costmap
+from .frames import MAX_POSITION_M
 from .odometry import OdometryTracker, path_distance, wrap
 
 # The goal check reported with every driving cycle.
@@ -33,11 +34,13 @@ class GoalState:
 
     def set(self, goal: np.ndarray | None, yaw: float | None, tolerance: float, yaw_tolerance: float) -> str:
         """Take a goal (x, y; ``yaw`` only tells a turned goal from the same one; None clears
-        it); returns SAME, RETARGETED or NEW. Raises ValueError on a non-finite goal or yaw."""
+        it); returns SAME, RETARGETED or NEW. Raises ValueError on a non-finite goal or yaw, or a goal beyond MAX_POSITION_M."""
         if goal is not None:
             goal = np.asarray(goal, dtype=float)[:2]
             if goal.shape != (2,) or not np.isfinite(goal).all():
                 raise ValueError(f"goal must be two finite numbers, got {goal!r}")
+            if not np.abs(goal).max() <= MAX_POSITION_M:
+                raise ValueError(f"goal {goal.tolist()!r} is beyond +-{MAX_POSITION_M:g} m")
             if yaw is not None and not math.isfinite(yaw):
                 raise ValueError(f"goal yaw must be finite, got {yaw!r}")
             if self._anchor is not None and _same(goal, yaw, *self._anchor, tolerance, yaw_tolerance):

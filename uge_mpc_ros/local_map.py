@@ -16,7 +16,7 @@ import numpy as np
 from . import kernels
 from .costmap import CircleFootprint, Costmap, InflationConfig
 from .dynamics import VehicleConfig
-from .frames import PlanarMount
+from .frames import MAX_POSITION_M, PlanarMount
 from .param_meta import group, param
 
 
@@ -120,6 +120,8 @@ class RollingCostmap:
         ranges = np.asarray(ranges, dtype=float).ravel()
         if pose.shape != (3,) or not np.isfinite(pose).all():
             raise ValueError(f"scan pose must be 3 finite numbers, got {pose!r}")
+        if not np.abs(pose[:2]).max() <= MAX_POSITION_M:  # the cell indices would overflow (frames.py)
+            raise ValueError(f"scan pose {pose.tolist()!r} is beyond +-{MAX_POSITION_M:g} m")
         if not (math.isfinite(angle_min) and math.isfinite(angle_increment) and angle_increment > 0):
             raise ValueError(f"angle_increment={angle_increment!r} must be a positive number")
         if not (math.isfinite(range_max) and range_max > 0 and 0 <= range_min < range_max):

@@ -581,7 +581,15 @@ class Navigator:
         if ((new.method, new.controller, new.vehicle, new.cost, new.shifts_per_cycle)
                 != (old.method, old.controller, old.vehicle, old.cost, old.shifts_per_cycle)):
             nominal = self.controller.nominal
-            self.controller = self._make_controller(new)
+            try:
+                controller = self._make_controller(new)
+            except (ValueError, TypeError, OverflowError) as exc:
+                # settings that build no controller (a config valid by itself, e.g. seed=-1, which
+                # numpy refuses): refused and named, the settings in force kept; this raised out of
+                # cycle() (the ROS node's range checks refuse them before they get here)
+                self._faults.append(f"settings refused: the controller cannot be built: {exc}")
+                return
+            self.controller = controller
             if nominal.shape == self.controller.nominal.shape and new.controller.dt == old.controller.dt:
                 self.controller.reset(nominal=nominal)  # warm start across a retune (clipped to new limits)
         if (new.vehicle, new.navigator) != (old.vehicle, old.navigator):

@@ -124,7 +124,9 @@ class ScanFusion:
         # no cell of the window lies farther from the sensor than this: tracing beyond is waste
         reach = cfg.size / math.sqrt(2.0) + math.hypot(mount.x, mount.y) + 2 * cfg.resolution
         range_max = min(scan.range_max, reach) if math.isfinite(scan.range_max) else scan.range_max
-        k = pool_factor(scan.angle_increment, range_max, cfg.resolution)
+        # at most every beam in one group: a tiny angle_increment (1e-12 rad) asked for a group of
+        # billions of beams, padded to that size (MemoryError, or gigabytes a scan)
+        k = min(pool_factor(scan.angle_increment, range_max, cfg.resolution), max(ranges.size, 1))
         if poses.ndim == 1 and k == 1 and range_max == scan.range_max:
             return local_map.update(poses, ranges, scan.angle_min, scan.angle_increment,
                                     scan.range_min, scan.range_max, mount)
