@@ -57,6 +57,25 @@ def test_odometry_beyond_any_frame_is_refused_with_a_reason_not_a_crash(x):
     assert nav.odom_refused == 1
 
 
+@pytest.mark.parametrize("yaw", [1e17, -1e300])
+def test_odometry_with_an_absurd_yaw_is_refused(yaw):
+    """At yaw 1e17 rad the rollouts' heading changes (~0.01 rad a step) were lost in rounding:
+    every plan went straight, and the navigator drove a standstill plan where the same heading
+    wrapped to [-pi, pi] gave a turning one. Refused with a reason; the vehicle waits standing."""
+    nav = Navigator(SMALL)
+    nav.set_goal(np.array([5.0, 0.0]))
+    reason = nav.on_odom(0, np.array([0.0, 0.0, yaw]), "odom")
+    assert reason is not None and "yaw" in reason
+    nav.on_scan(0, scan(wall()))
+    cycle = nav.cycle(10 * MS)
+    assert cycle.status == WAITING and np.array_equal(cycle.command, np.zeros(2))
+
+
+def test_an_unwrapped_yaw_many_turns_on_is_taken():
+    nav = Navigator(SMALL)
+    assert nav.on_odom(0, np.array([0.0, 0.0, 2 * math.pi * 1e6]), "odom") is None
+
+
 @pytest.mark.parametrize("compiled", [True, False])
 def test_the_map_refuses_a_scan_pose_whose_cells_overflow(compiled):
     """Both clearing paths raised a different non-ValueError there (OverflowError, IndexError),

@@ -30,6 +30,9 @@ MAX_MOUNT_OFFSET = 10.0
 # and from ~1e14 m float64 no longer resolves a centimetre (plans change with the offset); at
 # 1e9 m it still resolves 1e-7 m, and no odometry frame of a vehicle reaches it.
 MAX_POSITION_M = 1e9
+# The same for a yaw (rad): the rollouts add ~0.01 rad a step to it, lost in rounding at 1e17 rad
+# (the plans stood still); a yaw from a quaternion lies in [-pi, pi], an integrated one far below.
+MAX_YAW_RAD = 1e9
 
 
 class FrameError(ValueError):

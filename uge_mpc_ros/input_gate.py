@@ -18,7 +18,7 @@ from typing import Callable, Iterator
 
 import numpy as np
 
-from .frames import MAX_POSITION_M, PlanarMount
+from .frames import MAX_POSITION_M, MAX_YAW_RAD, PlanarMount
 from .odometry import OdometryTracker, TrackConfig, wrap
 
 MAX_CLOCK_SKEW_NS = 200_000_000
@@ -158,6 +158,8 @@ class InputGate:
         if not np.abs(pose[:2]).max() <= MAX_POSITION_M:
             return self.refuse_odom(f"odom refused: position ({pose[0]:.6g}, {pose[1]:.6g}) m is beyond "
                                     f"+-{MAX_POSITION_M:g} m")
+        if not abs(pose[2]) <= MAX_YAW_RAD:
+            return self.refuse_odom(f"odom refused: yaw {pose[2]:.6g} rad is beyond +-{MAX_YAW_RAD:g} rad")
         if frame and self.odom_frame and frame != self.odom_frame:
             return self.refuse_odom(f"odom refused: frame {frame!r} differs from the odometry frame {self.odom_frame!r}")
         if self._odom_horizon_ns is not None and stamp_ns > self._odom_horizon_ns:
