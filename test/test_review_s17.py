@@ -120,3 +120,30 @@ def test_reconfigured_settings_that_build_no_controller_are_refused_not_raised()
     nav.on_scan(100 * MS, scan())
     nav.cycle(110 * MS)
     assert nav.settings == good  # a later valid change still applies
+
+
+def test_a_failing_scan_fusion_stops_the_vehicle_through_the_stage_instead_of_raising(monkeypatch):
+    """Any exception of the map fusion (a bug, not a refused scan) ends the cycle in ERROR with
+    the reason in its faults and a command the stage brings down within the actuator limits; the
+    next cycle fuses again. It raised out of Navigator.cycle (the fusion ran outside its guard)."""
+    nav = Navigator(SMALL)
+    nav.set_goal(np.array([5.0, 0.0]))
+    nav.on_odom(0, np.zeros(3), "odom")
+    nav.on_scan(0, scan())
+    assert nav.cycle(10 * MS).status != ERROR
+    nav.stage.previous = np.array([2.0, 0.1])  # driving: the stop must respect max_decel
+
+    def broken(*args):
+        raise RuntimeError("fusion bug")
+
+    monkeypatch.setattr(nav.fusion, "fuse", broken)
+    nav.on_odom(100 * MS, np.array([0.2, 0.0, 0.0]), "odom")
+    nav.on_scan(100 * MS, scan())
+    c = nav.cycle(110 * MS)
+    assert c.status == ERROR and any("scan fusion failed" in f and "fusion bug" in f for f in c.faults)
+    decel = SMALL.vehicle.max_decel * SMALL.navigator.period
+    assert c.command[0] == pytest.approx(2.0 - decel) and np.isfinite(c.command).all()
+    monkeypatch.undo()
+    nav.on_odom(200 * MS, np.array([0.4, 0.0, 0.0]), "odom")
+    nav.on_scan(200 * MS, scan())
+    assert nav.cycle(210 * MS).scans_fused == 1

@@ -396,9 +396,16 @@ class Navigator:
         now_ns = int(now_ns)
         self._apply_pending()
         self.gate.begin_cycle(now_ns)
-        fused = self.fusion.fuse(self.gate.take_scans(now_ns), now_ns, self.map, self.settings.navigator.lidar_mount)
         try:
-            out = Cycle(now_ns, E_STOP, np.zeros(2)) if self.estop else self._decide(now_ns)
+            fused = self.fusion.fuse(self.gate.take_scans(now_ns), now_ns, self.map, self.settings.navigator.lidar_mount)
+        except Exception as exc:  # noqa: BLE001 - as below: the map may be half updated, so no plan on it
+            self._faults.append(f"scan fusion failed: {exc!r}")
+            fused = None
+        try:
+            if self.estop:
+                out = Cycle(now_ns, E_STOP, np.zeros(2))
+            else:
+                out = Cycle(now_ns, ERROR, np.zeros(2)) if fused is None else self._decide(now_ns)
         except Exception as exc:  # noqa: BLE001 - a bug must stop the vehicle, through the stage
             self._faults.append(f"cycle failed: {exc!r}")
             out = Cycle(now_ns, ERROR, np.zeros(2))
@@ -406,7 +413,7 @@ class Navigator:
             self.progress.reset()
         out.faults = self._faults.copy()
         self._faults.clear()  # cleared in place: the gate and the fusion append to this list
-        out.scans_fused = fused
+        out.scans_fused = fused or 0
         out.scan_stamp_ns = self.last_scan_ns
         out.requested = out.command
         out.command_in_effect = self.stage.previous.copy()  # the rate limits start here (replay resets to it)
