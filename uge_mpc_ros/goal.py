@@ -34,7 +34,8 @@ class GoalState:
 
     def set(self, goal: np.ndarray | None, yaw: float | None, tolerance: float, yaw_tolerance: float) -> str:
         """Take a goal (x, y; ``yaw`` only tells a turned goal from the same one; None clears
-        it); returns SAME, RETARGETED or NEW. Raises ValueError on a non-finite goal or yaw, or a goal beyond MAX_POSITION_M."""
+        it); returns SAME, RETARGETED or NEW. Raises ValueError on a non-finite goal or yaw, or a
+        goal beyond MAX_POSITION_M."""
         if goal is not None:
             goal = np.asarray(goal, dtype=float)[:2]
             if goal.shape != (2,) or not np.isfinite(goal).all():

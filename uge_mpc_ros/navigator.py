@@ -88,7 +88,8 @@ class NavigatorConfig:
     # plan"). On: every sequence of the cycle's plan is held to this cycle's cap (its first control
     # is then what the cap lets through). Off here: measured, not adopted.
     goal_approach_in_plan: bool = field(default=False, metadata=param(
-        "with goal_approach: hold every planned speed of the cycle to the cap, so the plan knows it drives slower"))
+        "with goal_approach: hold every planned speed of the cycle to the cap, "
+        "so the plan knows it drives slower"))
     # A goal that moves less than this (position and, when both have one, heading) is the same
     # goal: the controller keeps its warm start and the reached latch (re-published goals).
     goal_tolerance: float = field(default=0.05, metadata=param(
@@ -397,7 +398,8 @@ class Navigator:
         self._apply_pending()
         self.gate.begin_cycle(now_ns)
         try:
-            fused = self.fusion.fuse(self.gate.take_scans(now_ns), now_ns, self.map, self.settings.navigator.lidar_mount)
+            fused = self.fusion.fuse(self.gate.take_scans(now_ns), now_ns, self.map,
+                                     self.settings.navigator.lidar_mount)
         except Exception as exc:  # noqa: BLE001 - as below: the map may be half updated, so no plan on it
             self._faults.append(f"scan fusion failed: {exc!r}")
             fused = None
