@@ -13,9 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kernels
 from .costmap import CircleFootprint, Costmap, InflationConfig
 from .dynamics import VehicleConfig
-from .frames import PlanarMount
+from .frames import MAX_POSITION_M, PlanarMount
 from .param_meta import group, param
 
 
@@ -119,6 +120,8 @@ class RollingCostmap:
         ranges = np.asarray(ranges, dtype=float).ravel()
         if pose.shape != (3,) or not np.isfinite(pose).all():
             raise ValueError(f"scan pose must be 3 finite numbers, got {pose!r}")
+        if not np.abs(pose[:2]).max() <= MAX_POSITION_M:  # the cell indices would overflow (frames.py)
+            raise ValueError(f"scan pose {pose.tolist()!r} is beyond +-{MAX_POSITION_M:g} m")
         if not (math.isfinite(angle_min) and math.isfinite(angle_increment) and angle_increment > 0):
             raise ValueError(f"angle_increment={angle_increment!r} must be a positive number")
         if not (math.isfinite(range_max) and range_max > 0 and 0 <= range_min < range_max):
@@ -141,20 +144,13 @@ class RollingCostmap:
         # Clearing: free space up to (not including) each return, or to range_max for no return.
         free_len = np.where(hit, ranges - res, np.where(no_return & cfg.clear_on_no_return, range_max, 0.0))
         free_len = np.minimum(free_len, range_max)
-        steps = np.arange(0.0, range_max, 0.5 * res)
-        along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
         cos, sin = np.cos(angles), np.sin(angles)
-        px = sx + cos[:, None] * steps[None, :]
-        py = sy + sin[:, None] * steps[None, :]
         hit_range = np.where(hit, ranges, 0.0)  # the returns' end points (0 m for the other beams)
         end_x, end_y = sx + cos * hit_range, sy + sin * hit_range
-        # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
-        # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
-        b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
-        own = (np.floor(px[b, k] / res) == np.floor(end_x[b] / res)) & (
-            np.floor(py[b, k] / res) == np.floor(end_y[b] / res))
-        along[b[own], k[own]] = False
-        self._add(px[along], py[along], cfg.miss_log_odds)
+        steps = np.arange(0.0, range_max, 0.5 * res)  # the samples along a ray
+        cleared = (self._cleared_numpy if not kernels.HAVE_NUMBA else self._cleared)(
+            sx, sy, cos, sin, free_len, hit, end_x, end_y, steps)
+        self.log_odds[cleared] += cfg.miss_log_odds
         if stats.hits:
             self._add(end_x[hit], end_y[hit], cfg.hit_log_odds)  # applied after the misses, so a return wins
         np.clip(self.log_odds, cfg.min_log_odds, cfg.max_log_odds, out=self.log_odds)
@@ -173,14 +169,42 @@ class RollingCostmap:
             by = mount.y + ranges * np.sin(angles)
             return np.isfinite(ranges) & (np.abs(bx) < half_l) & (np.abs(by) < half_w)
 
-    def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
-        """Add ``amount`` once to every window cell touched by the points."""
+    def _cleared(self, sx, sy, cos, sin, free_len, hit, end_x, end_y, steps) -> np.ndarray:
+        """(n, n) bool: the window cells the rays clear (compiled; ``_cleared_numpy`` is the reference)."""
+        res, n = self.config.resolution, self.config.cells
+        touched = np.zeros(n * n, dtype=bool)
+        kernels.mark_rays(float(sx), float(sy), cos, sin, free_len, hit, end_x, end_y, steps, res,
+                          int(self.origin_cell[0]), int(self.origin_cell[1]), n, touched)
+        return touched.reshape(n, n)
+
+    def _cleared_numpy(self, sx, sy, cos, sin, free_len, hit, end_x, end_y, steps) -> np.ndarray:
+        """(n, n) bool: the cells of every ray's samples (at ``steps`` along it) up to its free length,
+        not a return's own cell."""
+        res = self.config.resolution
+        along = (steps[None, :] <= free_len[:, None]) & (free_len[:, None] > 0)  # no free length: no miss
+        px = sx + cos[:, None] * steps[None, :]
+        py = sy + sin[:, None] * steps[None, :]
+        # Not the return's own cell: a diagonal ray's last sample can lie in it (a cell diagonal is
+        # longer than the one-cell margin); only samples within 1.5 cells of the return can be.
+        b, k = np.nonzero(along & hit[:, None] & (steps > free_len[:, None] - 0.5 * res))
+        own = (np.floor(px[b, k] / res) == np.floor(end_x[b] / res)) & (
+            np.floor(py[b, k] / res) == np.floor(end_y[b] / res))
+        along[b[own], k[own]] = False
+        return self._touched(px[along], py[along])
+
+    def _touched(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(n, n) bool: the window cells the points (x, y) fall in."""
         res, n = self.config.resolution, self.config.cells
         col = np.floor(x / res).astype(np.int64) - self.origin_cell[0]
         row = np.floor(y / res).astype(np.int64) - self.origin_cell[1]
         inside = (col >= 0) & (col < n) & (row >= 0) & (row < n)
-        flat = np.unique(row[inside] * n + col[inside])
-        self.log_odds.ravel()[flat] += amount
+        touched = np.zeros((n, n), dtype=bool)  # a mark per cell, not np.unique's sort (~1 ms a scan)
+        touched[row[inside], col[inside]] = True
+        return touched
+
+    def _add(self, x: np.ndarray, y: np.ndarray, amount: float) -> None:
+        """Add ``amount`` once to every window cell touched by the points."""
+        self.log_odds[self._touched(x, y)] += amount
 
     def clear(self) -> None:
         self.log_odds[:] = 0.0
@@ -199,3 +223,33 @@ class RollingCostmap:
             self._cached = Costmap(self.occupied, self.config.resolution, self.origin, self.footprint,
                                    self.config.inflation, outside_cost=0.0)
         return self._cached
+
+
+def _timing(repeats: int = 60) -> None:
+    """``python -m uge_mpc_ros.local_map``: median time of one scan's update on mpc_1, the compiled
+    clearing against the numpy reference, alternating in one process."""
+    import time
+
+    from .lidar import LidarConfig, simulate_scan
+    from .world import World, resolve_world_path
+
+    world, lidar = World.load(resolve_world_path("mpc_1")), LidarConfig()
+    poses = [np.array(p) for p in ((2.0, 2.0, 1.5), (5.0, 6.0, 0.7), (9.0, 9.5, 0.8))]
+    scans = [simulate_scan(world, pose, lidar, None) for pose in poses]
+    grids = {"compiled": RollingCostmap(), "numpy": RollingCostmap()}
+    grids["numpy"]._cleared = grids["numpy"]._cleared_numpy  # the reference path on this instance
+    times: dict[str, list[float]] = {name: [] for name in grids}
+    for i in range(repeats):
+        for name, grid in grids.items():
+            pose, scan = poses[i % len(poses)], scans[i % len(poses)]
+            start = time.perf_counter()
+            grid.update(pose, scan, lidar.angle_min, lidar.angle_increment, lidar.range_min, lidar.range_max,
+                        lidar.mount)
+            times[name].append(time.perf_counter() - start)
+    same = np.array_equal(grids["compiled"].log_odds, grids["numpy"].log_odds)
+    print(", ".join(f"{name} {1e3 * float(np.median(t)):.2f} ms" for name, t in times.items())
+          + f" per scan update ({lidar.num_beams} beams, {repeats} scans each); same map: {same}")
+
+
+if __name__ == "__main__":
+    _timing()
