@@ -3,9 +3,9 @@
 # ("old", checked out at OLD_TREE, e.g. `git worktree add --detach ../old ba9fe7b`), 1|2 threads,
 # back to back (period 0) and paced (0.1 s). Run from the repository root on an idle machine.
 set -e
-new=$(pwd); old=${OLD_TREE:?set OLD_TREE to the older commit's checkout}
+new=$(pwd); old=${OLD_TREE:?set OLD_TREE to the checkout of the older commit}
 out=$new/docs/perf/latency_amd_s17
-for r in 1 2 3; do
+for r in ${ROUNDS:-1 2 3}; do
   for code in new old; do
     if [ $code = new ]; then src=$new; else src=$old; fi
     for t in 1 2; do
