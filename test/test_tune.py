@@ -260,7 +260,7 @@ def test_zero_trials_is_refused(worlds, tmp_path, capsys):
     assert not out.exists()
 
 
-@pytest.mark.parametrize("how", ["same file", "copy under another name", "same name"])
+@pytest.mark.parametrize("how", ["same file", "copy under another name", "same name", "renamed copy"])
 def test_overlapping_train_and_test_worlds_are_refused(worlds, tmp_path, capsys, how):
     out = tmp_path / "out"
     train = Path(worlds["train"][0])
@@ -269,9 +269,13 @@ def test_overlapping_train_and_test_worlds_are_refused(worlds, tmp_path, capsys,
     elif how == "copy under another name":  # the same content: the same world, whatever its path
         test = tmp_path / "copy.yaml"
         test.write_text(train.read_text())
-    else:  # another world that takes a training world's name (trials are keyed by name)
+    elif how == "same name":  # another world that takes a training world's name (trials are keyed by name)
         test = tmp_path / "named.yaml"
         test.write_text(Path(worlds["test"][0]).read_text().replace("tiny_t", "tiny_a"))
+    else:  # the training world with its name changed and a comment added: the same layout
+        test = tmp_path / "renamed.yaml"
+        test.write_text("# a copy\n" + train.read_text().replace("name: tiny_a", "name: tiny_c"))
+        assert "tiny_c" in test.read_text()
     a = args({**worlds, "test": (str(test),)}, out)
     assert cli.main(a) == 2
     one_error_line(capsys, "--train-worlds and --test-worlds overlap", "tiny_a")

@@ -257,10 +257,6 @@ EQUIVALENT: dict[str, str] = {
         "is already >= 0 there, ActuatorModel.feasible_step brings a previous command outside the range "
         "back at the rate limits (the lower clip is min(lower, previous)), and a vehicle that reverses "
         "itself has one actuator for both"),
-    "b13_tune_disjoint_content_ignored": (
-        "check_disjoint without its content test refuses the same worlds: a world's name is read from its "
-        "file (World.load: 'name' is required), so two files with the same bytes (the same sha256 digest) "
-        "have the same name, and ``same`` is never non-empty while ``names`` is empty"),
 }
 
 

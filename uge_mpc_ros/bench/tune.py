@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
+import yaml
+
 from ..controllers import METHODS
 from ..stats import mcnemar, paired_counts, success_cell, wilson
 from . import backends, mpc, tune_space
@@ -97,14 +99,32 @@ def world_digests(worlds: Sequence[str]) -> list[list[str]]:
     return sorted(out)
 
 
+def layout_digest(path: Path) -> str:
+    """sha256 of a world file's parsed contents without its name: the same for a copy that was
+    renamed (its ``name`` changed), re-commented or re-indented, which a file digest tells apart."""
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if isinstance(data, dict):
+        data = {k: v for k, v in data.items() if k != "name"}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
 def check_disjoint(train: Sequence[str], test: Sequence[str]) -> None:
-    """Train and test share no world: not the same file, name nor content."""
+    """Train and test share no world: not the same file, name nor layout (a training world
+    copied under another name is the same world)."""
     a, b = world_digests(train), world_digests(test)
     names = sorted({n for n, _ in a} & {n for n, _ in b})
-    same = sorted({n for n, d in b if d in {d2 for _, d2 in a}})
+    from ..world import World
+
+    def layouts(worlds: Sequence[str]) -> dict[str, str]:
+        return {layout_digest(path): World.load(path).name for path, _set in world_entries(worlds)}
+
+    trained = layouts(train)
+    same = sorted(name if name == trained[d] else f"{name} (= {trained[d]})"
+                  for d, name in layouts(test).items() if d in trained and name not in names)
     if names or same:
-        shared = ", ".join((names or same)[:5]) + (" ..." if len(names or same) > 5 else "")
-        raise TuneError(f"--train-worlds and --test-worlds overlap ({len(set(names) | set(same))} world(s): "
+        listed = names + same
+        shared = ", ".join(listed[:5]) + (" ..." if len(listed) > 5 else "")
+        raise TuneError(f"--train-worlds and --test-worlds overlap ({len(listed)} world(s): "
                         f"{shared}); the test set must be disjoint from the worlds tuned on")
 
 
