@@ -41,7 +41,7 @@ class ActuatorModel:
         self.hold = hold
         self.lower = np.array([vehicle.speed_low, -vehicle.max_steer])
         self.upper = np.array([vehicle.v_max, vehicle.max_steer])
-        self.speed_cap: float | None = None  # cap_speed's
+        self.speed_cap: float | None = None  # cap_speed's, so that an unchanged cap costs nothing
         period = hold * self.dt
         if vehicle.actuator_limits:
             self.rates = np.array([vehicle.max_accel * period, vehicle.max_decel * period,
@@ -59,6 +59,8 @@ class ActuatorModel:
             if not (math.isfinite(cap) and cap >= 0.0):
                 raise ValueError(f"speed cap={cap!r} must be a finite speed >= 0 (m/s)")
             lower, upper = max(lower, -cap), min(upper, cap)
+        if cap == self.speed_cap:  # the navigator calls this every cycle, mostly with None
+            return
         self.speed_cap = cap
         self.lower = np.array([lower, self.lower[1]])
         self.upper = np.array([upper, self.upper[1]])

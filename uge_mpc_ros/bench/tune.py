@@ -99,28 +99,24 @@ def world_digests(worlds: Sequence[str]) -> list[list[str]]:
     return sorted(out)
 
 
-def layout_digest(path: Path) -> str:
-    """sha256 of a world file's parsed contents without its name: the same for a copy that was
-    renamed (its ``name`` changed), re-commented or re-indented, which a file digest tells apart."""
+def world_layout(path: Path) -> tuple[str, str]:
+    """(name, sha256 of the parsed file without its name) of a world file: the digest is the same
+    for a copy that was renamed (its ``name`` changed), re-commented or re-indented, which a file
+    digest tells apart."""
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    if isinstance(data, dict):
-        data = {k: v for k, v in data.items() if k != "name"}
-    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    layout = {k: v for k, v in data.items() if k != "name"}
+    return str(data["name"]), hashlib.sha256(json.dumps(layout, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
 def check_disjoint(train: Sequence[str], test: Sequence[str]) -> None:
     """Train and test share no world: not the same file, name nor layout (a training world
     copied under another name is the same world)."""
-    a, b = world_digests(train), world_digests(test)
+    a, b = world_digests(train), world_digests(test)  # also: each file is a valid world
     names = sorted({n for n, _ in a} & {n for n, _ in b})
-    from ..world import World
-
-    def layouts(worlds: Sequence[str]) -> dict[str, str]:
-        return {layout_digest(path): World.load(path).name for path, _set in world_entries(worlds)}
-
-    trained = layouts(train)
-    same = sorted(name if name == trained[d] else f"{name} (= {trained[d]})"
-                  for d, name in layouts(test).items() if d in trained and name not in names)
+    trained = {digest: name for name, digest in (world_layout(p) for p, _set in world_entries(train))}
+    tested = [world_layout(p) for p, _set in world_entries(test)]
+    same = sorted({name if name == trained[d] else f"{name} (= {trained[d]})"
+                   for name, d in tested if d in trained and name not in names})
     if names or same:
         listed = names + same
         shared = ", ".join(listed[:5]) + (" ..." if len(listed) > 5 else "")
