@@ -157,9 +157,15 @@ def test_goal_outside_the_window_nan_goal_and_every_invalid_parameter(launch, cl
         assert not result.successful and result.reason, (name, value)
     assert {name: get_param(client, name) for name in refused} == before
     rig.wait_driving()  # the sensors paused during the service calls: fresh data first
-    cycles = rig.feed_cycles(5)
+    k = len(rig.cycles)
+    # Five driving cycles in a row: on a loaded machine a scan can be late and one cycle report
+    # stale_scan (CI saw it once), which is the node doing its job, not a parameter let through.
+    rig.feed_until(lambda: len(rig.cycles) >= k + 5 and all(c["status"] == "driving" for c in rig.cycles[-5:]),
+                   60.0, "five driving cycles in a row")
     assert_running(ctrl)
-    assert all(c["goal"] == "outside_window" and c["status"] == "driving" for c in cycles), cycles
+    after = rig.cycles[k:]
+    assert all(c["goal"] == "outside_window" for c in after if c["status"] == "driving"), after
+    assert all(c["status"] in ("driving", "stale_scan", "stale_odom") for c in after), after
     assert_all_commands_safe(rig)
 
 
