@@ -33,6 +33,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind11 ...  # the eleventh round (session 15)
     .venv/bin/python tools/mutation_blind.py --list blind12 ...  # the twelfth round (session 16)
     .venv/bin/python tools/mutation_blind.py --list blind13 ...  # the thirteenth round (session 17)
+    .venv/bin/python tools/mutation_blind.py --list blind14 ...  # the fourteenth round (session 19)
 """
 
 from __future__ import annotations
@@ -80,7 +81,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the twelfth round (session 16): core and navigator path, written blind by a helper
          "blind12": ("mutants_blind12", "mutation_blind12.json"),
          # the thirteenth round (session 17): core and navigator path, written blind by a helper
-         "blind13": ("mutants_blind13", "mutation_blind13.json")}
+         "blind13": ("mutants_blind13", "mutation_blind13.json"),
+         # the fourteenth round (session 19): core and navigator path, written blind by a helper
+         "blind14": ("mutants_blind14", "mutation_blind14.json")}
 LIST_NAME = "blind"
 
 
