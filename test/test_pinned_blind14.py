@@ -43,3 +43,25 @@ class TestGateStraightExtrapolation:
         np.testing.assert_allclose(poses[:, 0], along * c, atol=1e-9)
         np.testing.assert_allclose(poses[:, 1], along * s, atol=1e-9)
         np.testing.assert_allclose(poses[:, 2], heading, atol=1e-12)
+
+
+class TestTuneParamsModelDt:
+    """b14_tune_params_dt_key (equivalent on the round's code, and so a finding): ``params_tree``
+    mapped a setting ``dt`` to the node's ``model_dt``, but no setting ever holds ``dt`` (a trial
+    sets its own step; ``--set dt`` is refused), so the tuned file did not say which step it was
+    tuned at and followed the node's default if that changed. It now writes the trials' step."""
+
+    def test_the_tuned_file_states_the_model_step_of_the_trials(self, tmp_path):
+        from uge_mpc_ros.bench import tune
+        from uge_mpc_ros.commands.tune import flatten, validate_params
+        from uge_mpc_ros.ros.params import settings_from_values
+        from uge_mpc_ros.sim.closed_loop import SimConfig
+
+        world = str(tmp_path / "w.yaml")
+        cfg = tune.TuneConfig(methods=("mppi",), train_worlds=(world,), test_worlds=(world,), trials=1,
+                              budget=64, time_limit=3.0, seed=0)
+        tree = tune.params_tree("mppi", cfg, {})
+        top = tree["/**"]["ros__parameters"]
+        assert top["model_dt"] == SimConfig().model_dt and "dt" not in top
+        validate_params(tree)
+        assert settings_from_values(flatten(top)).controller.dt == SimConfig().model_dt

@@ -363,19 +363,19 @@ def table(config: TuneConfig, summary: dict, between: dict | None = None, refere
 def params_tree(method: str, config: TuneConfig, overrides: dict) -> dict:
     """The node's parameter file (``config/uge_mpc.yaml``'s ``/**: ros__parameters:`` layout) for
     the method with ``overrides``: controller fields common to every method at the top level,
-    the method's own fields under ``<method>:``."""
+    the method's own fields under ``<method>:``. The model step every trial ran with is written
+    too, so the file keeps meaning what was tuned if the node's default step changes."""
+    from ..sim.closed_loop import SimConfig
     from .settings import method_settings
 
-    controller, progress = mpc.split_overrides({**config.extra, **overrides})
+    controller, progress = mpc.split_overrides({**config.extra, **overrides})  # refuses --set dt
     settings = method_settings(method, config.budget, overrides=controller)
     settings.pop("seed")
-    top: dict = {"method": method}
+    top: dict = {"method": method, "model_dt": SimConfig().model_dt}
     own: dict = {}
     for key, value in settings.items():
         if key == "noise_std":
             top["noise_std_v"], top["noise_std_steer"] = float(value[0]), float(value[1])
-        elif key == "dt":
-            top["model_dt"] = float(value)
         elif key in ("sample_budget", "horizon", "noise_space"):
             top[key] = value
         elif key == "temperature":
