@@ -34,6 +34,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind12 ...  # the twelfth round (session 16)
     .venv/bin/python tools/mutation_blind.py --list blind13 ...  # the thirteenth round (session 17)
     .venv/bin/python tools/mutation_blind.py --list blind14 ...  # the fourteenth round (session 19)
+    .venv/bin/python tools/mutation_blind.py --list blind15 ...  # the fifteenth round (session 19)
 """
 
 from __future__ import annotations
@@ -83,7 +84,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the thirteenth round (session 17): core and navigator path, written blind by a helper
          "blind13": ("mutants_blind13", "mutation_blind13.json"),
          # the fourteenth round (session 19): core and navigator path, written blind by a helper
-         "blind14": ("mutants_blind14", "mutation_blind14.json")}
+         "blind14": ("mutants_blind14", "mutation_blind14.json"),
+         # the fifteenth round (session 19): core and navigator path, written blind by a helper
+         "blind15": ("mutants_blind15", "mutation_blind15.json")}
 LIST_NAME = "blind"
 
 
