@@ -101,7 +101,8 @@ VEHICLE: dict[str, Reach | CannotAlone] = {
     "length": Reach(1.2, _footprint),
     "width": Reach(0.7, _footprint),
     "footprint_offset": Reach(0.0, _footprint),
-    "v_min": Reach(0.5, _clipped, lambda v: (max(0.2, v.v_min), v.max_steer, v.v_max, -v.max_steer)),
+    "v_min": CannotAlone("v_min must be <= 0 (a floor above 0 would keep every stop rolling) and below 0 needs "
+                         "allow_reverse", "test_allow_reverse_is_what_lets_v_min_below_0"),
     "v_max": Reach(2.0, _clipped, lambda v: (0.2, v.max_steer, v.v_max, -v.max_steer)),
     "max_steer": Reach(0.3, _clipped, lambda v: (0.2, v.max_steer, v.v_max, -v.max_steer)),
     "allow_reverse": CannotAlone("with v_min = 0 a reversing vehicle still plans forward only (speed_low = 0); it "
@@ -118,6 +119,8 @@ VEHICLE: dict[str, Reach | CannotAlone] = {
 def test_allow_reverse_is_what_lets_v_min_below_0() -> None:
     with pytest.raises(ValueError, match="allow_reverse"):
         VehicleConfig(v_min=-1.0)
+    with pytest.raises(ValueError, match="must be able to stop"):
+        VehicleConfig(v_min=0.5)
     reversing = VehicleConfig(v_min=-1.0, allow_reverse=True)
     assert _clipped(reversing)[0] == 0.2 and BicycleModel(reversing, 0.1).clip(np.array([-3.0, 0.0]))[0] == -1.0
     assert reversing.speed_low == -1.0 and VehicleConfig(allow_reverse=True).speed_low == 0.0

@@ -182,12 +182,16 @@ def _other_value(spec):
         if spec.low is not None and not (spec.low <= value <= spec.high):
             continue
         try:
-            settings = settings_from_values({spec.name: value})
+            settings = settings_from_values({spec.name: value, **COMPANION.get(spec.name, {})})
         except ValueError:
             continue
         if settings != NavigatorSettings():
             return settings
     return None
+
+
+# A parameter whose non-default values all need another set with it (v_min < 0 needs reverse).
+COMPANION = {"vehicle.v_min": {"vehicle.allow_reverse": True}}
 
 
 # The navigator's parameters under the default method (uge): the node's own and other methods' are not its.

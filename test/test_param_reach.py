@@ -34,9 +34,12 @@ VALUES: dict[str, object] = {
     "control_rate": 20.0, "model_dt": 0.025, "stale_timeout": 1.0, "odom_history": 5.0, "safety_time": 0.5,
     "horizon": 40, "local_map.size": 30.0, "local_map.resolution": 0.2, "local_map.min_log_odds": -3.0,
     "local_map.max_log_odds": 5.0, "local_map.occupied_log_odds": 1.0, "goal_yaw_tolerance": 0.5,
-    "vehicle.v_min": 0.5, "vehicle.footprint_offset": 0.1, "lidar_y": 0.1, "lidar_yaw": 0.3,
+    "vehicle.v_min": -0.5, "vehicle.footprint_offset": 0.1, "lidar_y": 0.1, "lidar_yaw": 0.3,
     "progress.explore_gain": 2.0, "threads": 1, "cost.goal_margin": 0.1, "goal_x": 3.0, "goal_y": -2.0, "base_frame": "chassis",
 }
+
+# A parameter whose only valid non-default values need another one set: set in both runs.
+COMPANIONS: dict[str, dict[str, object]] = {"vehicle.v_min": {"vehicle.allow_reverse": True}}  # v_min <= 0
 
 
 def _values(spec) -> list:
@@ -119,7 +122,7 @@ def _setting_cases():
 def test_every_parameter_reaches_exactly_its_field(name: str, value) -> None:
     path = expected_path(name)
     method = value if name == "method" else _method_of(name)
-    base = {"method": method}
+    base = {"method": method, **COMPANIONS.get(name, {})}
     changed = {**base, name: value}
     if path is None:  # the node's own: checked below
         settings_from_values(changed)
@@ -168,7 +171,7 @@ def _unit_value(nav: Navigator, path: tuple):
 @pytest.mark.parametrize("name, value", [p for p in _setting_cases() if expected_path(p.values[0]) not in (None, ("method",))])
 def test_the_navigator_hands_every_parameter_to_its_unit(name: str, value) -> None:
     path = expected_path(name)
-    nav = Navigator(settings_from_values({"method": _method_of(name), name: value}))
+    nav = Navigator(settings_from_values({"method": _method_of(name), **COMPANIONS.get(name, {}), name: value}))
     held = _unit_value(nav, path)
     if held is None:  # NavigatorConfig fields: the navigator reads them from its settings each cycle
         assert getattr(nav.settings.navigator, path[1]) == value
@@ -268,10 +271,11 @@ def test_a_method_key_of_another_method_leaves_the_trial_at_its_defaults() -> No
 def test_every_bench_vehicle_key_reaches_the_trial(field_name: str) -> None:
     spec = {s.name: s for s in param_specs()}[f"vehicle.{field_name}"]
     value = _values(spec)[0]
-    nav = _trial_navigator("mppi", {f"vehicle.{field_name}": value})
+    companions = {k.removeprefix("vehicle."): v for k, v in COMPANIONS.get(f"vehicle.{field_name}", {}).items()}
+    nav = _trial_navigator("mppi", {f"vehicle.{field_name}": value, **{f"vehicle.{k}": v for k, v in companions.items()}})
     assert getattr(nav.settings.vehicle, field_name) == value
     assert getattr(nav.controller.vehicle, field_name) == value and getattr(nav.stage.vehicle, field_name) == value
-    others = {f.name for f in fields(VehicleConfig)} - {field_name}
+    others = {f.name for f in fields(VehicleConfig)} - {field_name} - set(companions)
     assert all(getattr(nav.settings.vehicle, o) == getattr(VehicleConfig(), o) for o in others)
 
 

@@ -31,7 +31,8 @@ class VehicleConfig:
     footprint_offset: float = field(default=0.25, metadata=param(
         "footprint centre ahead of the rear axle (m)", unit="m", range=(-10.0, 10.0)))
     v_min: float = field(default=0.0, metadata=param(
-        "lowest commanded speed (m/s); < 0 needs allow_reverse", unit="m/s", range=(-20.0, 20.0)))
+        "lowest commanded speed (m/s); <= 0 (a truck must be able to stop); < 0 needs allow_reverse", unit="m/s",
+        range=(-20.0, 0.0)))
     v_max: float = field(default=4.0, metadata=param(
         "highest commanded speed (m/s)", unit="m/s", range=(0.01, 20.0)))
     max_steer: float = field(default=math.radians(30.0), metadata=param(
@@ -80,6 +81,9 @@ class VehicleConfig:
         if self.emergency_decel < self.max_decel:
             raise ValueError(f"VehicleConfig.emergency_decel={self.emergency_decel} must be >= "
                              f"max_decel={self.max_decel} (an emergency stop is never softer than a stop)")
+        if self.v_min > 0:  # every stop (e-stop, monitor, goal, stale input) targets 0: a floor above it
+            # would keep the truck rolling at v_min through all of them
+            raise ValueError(f"VehicleConfig.v_min={self.v_min} must be <= 0: a truck must be able to stop")
         if self.v_min < 0 and not self.allow_reverse:
             raise ValueError(
                 f"VehicleConfig.v_min={self.v_min} < 0 needs allow_reverse=True"
