@@ -101,6 +101,30 @@ class RollingCostmap:
     def origin(self) -> np.ndarray:
         return self.origin_cell * self.config.resolution
 
+    def adopt(self, other: RollingCostmap) -> None:
+        """Take over ``other``'s evidence (a live change of the map's settings must not forget the
+        obstacles it saw): the window centred where ``other``'s was, each cell given the value of
+        ``other``'s cell under its centre, clamped to this map's log-odds bounds."""
+        if other.origin_cell is None:
+            return
+        res, n = self.config.resolution, self.config.cells
+        if (res, n) == (other.config.resolution, other.config.cells):
+            self.origin_cell, self.log_odds = other.origin_cell.copy(), other.log_odds.copy()
+        else:
+            centre = other.origin + 0.5 * other.config.cells * other.config.resolution
+            self.origin_cell = None
+            self._recentre(float(centre[0]), float(centre[1]))
+            centres = (np.arange(n) + 0.5) * res
+            cols = np.floor((self.origin_cell[0] * res + centres) / other.config.resolution).astype(np.int64)
+            rows = np.floor((self.origin_cell[1] * res + centres) / other.config.resolution).astype(np.int64)
+            cols, rows = cols - other.origin_cell[0], rows - other.origin_cell[1]
+            m = other.config.cells
+            keep_c, keep_r = (cols >= 0) & (cols < m), (rows >= 0) & (rows < m)
+            self.log_odds[:] = 0.0
+            self.log_odds[np.ix_(keep_r, keep_c)] = other.log_odds[np.ix_(rows[keep_r], cols[keep_c])]
+        np.clip(self.log_odds, self.config.min_log_odds, self.config.max_log_odds, out=self.log_odds)
+        self._cached = None
+
     # -- updates --------------------------------------------------------------------------------
     def update(
         self,

@@ -614,15 +614,15 @@ class Navigator:
             self.controller = controller
             if nominal.shape == self.controller.nominal.shape and new.controller.dt == old.controller.dt:
                 self.controller.reset(nominal=nominal)  # warm start across a retune (clipped to new limits)
-        if (new.vehicle, new.navigator) != (old.vehicle, old.navigator):
+        # the stage's stopping rule steps at the model's dt: a live model_dt change rebuilds it too
+        if (new.vehicle, new.navigator, new.controller.dt) != (old.vehicle, old.navigator, old.controller.dt):
             previous, rolling = self.stage.previous, self.stage.rolling  # limits change; the truck's motion does not
             self.stage = self._make_stage(new)
             self.stage.reset(previous, rolling)
         self.controller.stopping_rule = self.stage.planner_rule()  # a new controller, or a new monitor
         if (new.local_map, new.vehicle) != (old.local_map, old.vehicle):
             fresh = RollingCostmap(new.local_map, new.vehicle)
-            if new.local_map == old.local_map:  # same grid: keep the evidence, new footprint
-                fresh.log_odds, fresh.origin_cell = self.map.log_odds, self.map.origin_cell
+            fresh.adopt(self.map)  # the obstacles seen stay (a new grid is resampled, not emptied)
             self.map = fresh
         self.gate.configure(self._gate_config(new))
         self.progress.config = new.navigator.progress

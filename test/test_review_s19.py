@@ -1,0 +1,108 @@
+"""Findings of the session-19 review (a vehicle team's reading), each fixed: live changes of the
+local map's settings keep the obstacles it saw, a live model_dt change reaches the collision
+monitor, and a speed floor above 0 (which no stop could get below) is refused."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.local_map import LocalMapConfig, RollingCostmap
+from uge_mpc_ros.navigator import Navigator, Scan
+from uge_mpc_ros.ros.params import default_values, settings_from_values
+
+MS = 1_000_000
+INC = 2 * math.pi / 360
+BASE = {**default_values(), "safety_time": 0.3}
+
+
+def wall_scan(distance: float = 1.6) -> Scan:
+    ranges = np.full(360, np.inf)
+    ranges[160:201] = distance  # 40 degrees straight ahead
+    return Scan(ranges, -math.pi, INC, 0.15, 10.0, -math.pi + 359 * INC)
+
+
+def mapped_navigator() -> tuple[Navigator, int]:
+    """A navigator that has seen a wall 1.6 m ahead for 0.6 s, standing at the origin."""
+    nav = Navigator(settings_from_values(BASE))
+    nav.set_goal(np.array([8.0, 0.0]))
+    t = 0
+    for _ in range(6):
+        t += 100 * MS
+        nav.on_odom(t, np.zeros(3), "odom")
+        nav.on_scan(t, wall_scan())
+        nav.cycle(t + MS)
+    return nav, t
+
+
+def occupied_points(costmap) -> np.ndarray:
+    rows, cols = np.nonzero(costmap.occupied)
+    return np.stack([costmap.origin[0] + (cols + 0.5) * costmap.resolution,
+                     costmap.origin[1] + (rows + 0.5) * costmap.resolution], axis=1)
+
+
+@pytest.mark.parametrize("change", [{"local_map.inflation_radius": 0.7}, {"local_map.occupied_log_odds": 0.4},
+                                    {"local_map.resolution": 0.05}, {"local_map.size": 16.0}])
+def test_a_live_change_of_the_map_settings_keeps_the_obstacles_it_saw(change):
+    """The change used to build an empty map while the last fused scan still counted as fresh: a
+    cycle without a new scan (a 5.5 Hz LiDAR against the 10 Hz cycle) planned on no obstacle."""
+    nav, t = mapped_navigator()
+    wall = occupied_points(nav.map.costmap())
+    assert len(wall) >= 5 and np.all(np.abs(wall[:, 0] - 1.85) < 0.3)  # 1.6 m ahead of the LiDAR (0.25 m)
+    nav.reconfigure(settings_from_values({**BASE, **change}))
+    t += 100 * MS
+    nav.on_odom(t, np.zeros(3), "odom")  # no scan this cycle
+    out = nav.cycle(t + MS)
+    assert out.status == "driving", (out.status, out.faults)
+    assert nav.settings.local_map == settings_from_values({**BASE, **change}).local_map
+    kept = occupied_points(nav.map.costmap())
+    # every wall point is still marked within one cell of the coarser grid
+    nearest = np.min(np.hypot(*(wall[:, None, :] - kept[None, :, :]).transpose(2, 0, 1)), axis=1)
+    assert len(kept) and nearest.max() <= 0.1 * math.sqrt(2) + 1e-9, nearest.max()
+
+
+def test_adopting_a_map_resamples_its_cells_and_clamps_them_to_the_new_bounds():
+    old = RollingCostmap(LocalMapConfig(size=4.0, resolution=0.1), VehicleConfig())
+    old._recentre(0.0, 0.0)  # window [-2, 2) x [-2, 2)
+    col, row = 2 - old.origin_cell[0], 1 - old.origin_cell[1]  # the cell [0.2, 0.3) x [0.1, 0.2)
+    old.log_odds[row, col] = 3.0
+    old.log_odds[0, 0] = -2.0  # the cell [-2, -1.9) x [-2, -1.9)
+    new = RollingCostmap(LocalMapConfig(size=2.0, resolution=0.05, max_log_odds=2.0), VehicleConfig())
+    new.adopt(old)
+    assert new.origin_cell.tolist() == [-20, -20]  # centred where the old window was
+    marked = np.argwhere(new.log_odds != 0.0)
+    # the 0.1 m cell becomes four 0.05 m cells, clamped to the new upper bound; the corner is outside
+    assert sorted(map(tuple, marked.tolist())) == [(22, 24), (22, 25), (23, 24), (23, 25)]
+    assert np.all(new.log_odds[22:24, 24:26] == 2.0)
+
+
+def test_adopting_a_map_with_no_scan_leaves_the_new_one_without_a_window():
+    new = RollingCostmap(LocalMapConfig(), VehicleConfig())
+    new.adopt(RollingCostmap(LocalMapConfig(resolution=0.2), VehicleConfig()))
+    assert new.origin_cell is None and not new.log_odds.any()
+
+
+def test_a_live_model_dt_change_reaches_the_collision_monitor():
+    """The stage (collision monitor, the planner's stopping rule) was rebuilt only for vehicle and
+    navigator changes and kept rolling out at the old model step."""
+    base = {**BASE, "model_dt": 0.1}
+    live = Navigator(settings_from_values(base))
+    new = {**base, "model_dt": 0.02}
+    live.reconfigure(settings_from_values(new))
+    live.cycle(0)
+    fresh = Navigator(settings_from_values(new))
+    assert live.stage.model_dt == fresh.stage.model_dt == 0.02
+    assert live.controller.stopping_rule.dt == fresh.controller.stopping_rule.dt
+    command = np.array([4.0, 0.0])
+    assert len(live.stage.stopping_path(np.zeros(3), command)) == len(fresh.stage.stopping_path(np.zeros(3), command))
+
+
+@pytest.mark.parametrize("v_min", [0.5, 1e-6])
+def test_a_speed_floor_above_zero_is_refused_because_no_stop_could_reach_zero(v_min):
+    with pytest.raises(ValueError, match="must be able to stop"):
+        settings_from_values({"vehicle.v_min": v_min})
+    with pytest.raises(ValueError, match="must be able to stop"):
+        VehicleConfig(v_min=v_min, allow_reverse=True)
