@@ -1,0 +1,33 @@
+"""Regression tests for the fifteenth blind mutation round (tools/mutants_blind15.py,
+docs/results/mutation_blind15.json).
+
+The list was committed (9f9687f) by a helper who read nothing under test/; the round ran on a
+detached copy of that commit while this file was written in the main tree (it judged no mutant
+of the run). Each test asserts a property a docstring or comment states and fails on the named
+mutant.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from uge_mpc_ros.lidar import LidarConfig, simulate_scan
+from uge_mpc_ros.world import World
+
+
+class TestLidarNoiseOnHitsOnly:
+    """b15_lidar_noise_on_misses: range noise is on true hits only (``simulate_scan``: "a noisy
+    hit stays a hit"); a beam with no return stays inf. With the mutant, inf + noise clipped to
+    range_max turned every miss into a hit at range_max: a wall around the truck that is not there."""
+
+    def test_a_beam_without_a_return_stays_without_one_when_noise_is_on(self):
+        world = World.from_dict({"name": "one_post", "bounds": [-50.0, -50.0, 50.0, 50.0], "start": [0.0, 0.0, 0.0],
+                                 "goals": [[1.0, 1.0]], "obstacles": {"circles": [[3.0, 0.0, 0.5]], "polygons": []}})
+        config = LidarConfig(noise_std=0.03)
+        pose = np.zeros(3)
+        clean = simulate_scan(world, pose, LidarConfig())
+        noisy = simulate_scan(world, pose, config, np.random.default_rng(3))
+        hits = np.isfinite(clean)
+        assert 0 < hits.sum() < 40  # the post ahead; everything else is out of range
+        np.testing.assert_array_equal(np.isfinite(noisy), hits)
+        assert np.all(np.abs(noisy[hits] - clean[hits]) < 0.2) and not np.array_equal(noisy[hits], clean[hits])
