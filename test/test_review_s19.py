@@ -106,3 +106,35 @@ def test_a_speed_floor_above_zero_is_refused_because_no_stop_could_reach_zero(v_
         settings_from_values({"vehicle.v_min": v_min})
     with pytest.raises(ValueError, match="must be able to stop"):
         VehicleConfig(v_min=v_min, allow_reverse=True)
+
+
+def test_a_forward_only_trucks_recovery_never_reverses_faster_than_v_max():
+    """recovery_speed is range-checked alone (up to 5 m/s); with v_max 1 m/s a recovery published
+    -5 m/s on a truck whose only speed limit is v_max."""
+    from uge_mpc_ros.command_stage import CommandStage
+    from uge_mpc_ros.recovery import RecoveryConfig, reverse_command, reversing_vehicle
+
+    slow = VehicleConfig(v_max=1.0)
+    config = RecoveryConfig(speed=5.0, reverse=True)
+    assert reverse_command(config, slow).tolist() == [-1.0, 0.0]
+    assert reversing_vehicle(slow, 5.0).v_min == -1.0
+    assert CommandStage(slow, 0.1, 0.05, 0.3, reverse_speed=5.0).motion_vehicle.v_min == -1.0
+    assert reverse_command(RecoveryConfig(speed=0.3, reverse=True), slow).tolist() == [-0.3, 0.0]  # below: as set
+    # a truck that may reverse is bounded by its own v_min, not by v_max
+    reversing = VehicleConfig(v_max=1.0, v_min=-3.0, allow_reverse=True)
+    assert reverse_command(config, reversing).tolist() == [-3.0, 0.0]
+    nav = Navigator(settings_from_values({**BASE, "vehicle.v_max": 1.0, "recovery_speed": 5.0, "recovery_reverse": True}))
+    assert nav.stage.motion_vehicle.v_min == -1.0
+
+
+def test_changes_that_weaken_safety_are_announced():
+    from uge_mpc_ros.ros.params import is_safety_parameter, safety_notes
+
+    for name in ("recovery_speed", "recovery_reverse", "latency_compensation", "cost.lambda_obs", "cost.c_collided"):
+        assert is_safety_parameter(name), name
+    assert not is_safety_parameter("cost.lambda_dist")  # a goal weight: not a safety check
+    vehicle_file = {"safety_time": 0.3, "watchdog_timeout": 0.3}
+    assert safety_notes(vehicle_file) == []
+    for off in ({"cost.lambda_obs": 0.0}, {"cost.c_collided": 0.0}):
+        [note] = safety_notes({**vehicle_file, **off})
+        assert "obstacle cost is OFF" in note

@@ -106,7 +106,8 @@ class NavigatorConfig:
         "s of backing up per recovery (needs vehicle.allow_reverse or recovery_reverse)", unit="s",
         range=(0.01, 10.0)))
     recovery_speed: float = field(default=0.3, metadata=param(
-        "backing-up speed of a recovery (m/s)", unit="m/s", range=(0.01, 5.0)))
+        "backing-up speed of a recovery (m/s); a forward-only truck backs up at most at vehicle.v_max", unit="m/s",
+        range=(0.01, 5.0)))
     recovery_attempts: int = field(default=2, metadata=param(
         "recoveries per goal before the status is 'stuck'", range=(0, 100)))
     # A forward-only planner (vehicle.allow_reverse false) may still back up to recover, as

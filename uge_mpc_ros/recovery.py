@@ -73,11 +73,13 @@ class Action:
 
 
 def reverse_command(config: RecoveryConfig, vehicle: VehicleConfig) -> np.ndarray:
-    """The escape's command: -speed (bounded by v_min when the vehicle may reverse), or zero
-    when it may not and ``config.reverse`` is off."""
+    """The escape's command: -speed (bounded by v_min when the vehicle may reverse; else by
+    v_max, the one speed limit a forward-only truck has), or zero when it may not and
+    ``config.reverse`` is off."""
     if vehicle.speed_low < 0.0:  # allow_reverse with v_min < 0 (allow_reverse with v_min 0 plans forward only)
         return np.array([max(-config.speed, vehicle.speed_low), 0.0])
-    return np.array([-config.speed if config.reverse else 0.0, 0.0])
+    # recovery_speed is range-checked alone, and v_max can be set below it
+    return np.array([-min(config.speed, vehicle.v_max) if config.reverse else 0.0, 0.0])
 
 
 def reversing_vehicle(vehicle: VehicleConfig, speed: float) -> VehicleConfig:
@@ -85,7 +87,7 @@ def reversing_vehicle(vehicle: VehicleConfig, speed: float) -> VehicleConfig:
     vehicle may not (its rollouts would otherwise clip the reverse command to a standstill)."""
     if vehicle.speed_low < 0.0 or speed <= 0.0:  # it reverses itself (v_min bounds it), or need not
         return vehicle
-    return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -float(speed)))
+    return replace(vehicle, allow_reverse=True, v_min=min(vehicle.v_min, -min(float(speed), vehicle.v_max)))
 
 
 # rank(poses (N, 3)) -> (N,): lower is a better pose to drive on from (the navigator's measure).

@@ -333,6 +333,9 @@ def safety_notes(values: Mapping[str, Any]) -> list[str]:
                      f"a command held through a stalled cycle outlives its collision check")
     if not v["vehicle.actuator_limits"]:
         notes.append("vehicle.actuator_limits is false: plans and commands ignore the actuator's rate limits")
+    if float(v["cost.lambda_obs"]) == 0.0 or float(v["cost.c_collided"]) == 0.0:
+        notes.append(f"obstacle cost is OFF (cost.lambda_obs {v['cost.lambda_obs']:g}, cost.c_collided "
+                     f"{v['cost.c_collided']:g}): plans ignore obstacles, only the collision monitor stops")
     return notes
 
 
@@ -340,7 +343,9 @@ def safety_notes(values: Mapping[str, Any]) -> list[str]:
 SAFETY_PREFIXES = ("vehicle.", "local_map.")
 SAFETY_NAMES = frozenset({"safety_time", "stale_timeout", "watchdog_timeout", "control_rate", "goal_approach",
                           "odom_history", "lidar_offset", "lidar_y", "lidar_yaw", "lidar_upside_down", "scan_deskew",
-                          "scan_time_reversed"})
+                          "scan_time_reversed", "latency_compensation", "recovery_reverse", "recovery_speed",
+                          "recovery_time", "recovery_steer", "recovery_on_hold", "cost.lambda_obs", "cost.c_collided",
+                          "cost.lambda_monitor"})
 
 
 def is_safety_parameter(name: str) -> bool:
