@@ -39,3 +39,20 @@ def test_a_goal_pose_is_one_set_goal_and_jitter_keeps_the_controller(node, monke
     assert node.navigator.goal_yaw == pytest.approx(math.pi / 2)
     node._on_goal(goal_msg(10.0, 18.0))  # moved: a new goal, the warm start kept (under way)
     assert node.navigator.goal.tolist() == [10.0, 18.0] and len(resets) == 1
+
+
+def test_a_re_sent_goal_leaves_the_goal_status_as_it_was(node, monkeypatch):
+    """~/goal_status compared exact floats: each jittered re-send published 'active' with the
+    noisy goal, then the cycle 'reached' again (session-19 review). It follows the goal in force."""
+    published = []
+    monkeypatch.setattr(node, "_publish_goal_status", lambda: published.append(node.goals.status))
+    node._on_goal(goal_msg(18.0, 18.0))
+    assert [(s.state, s.goal) for s in published] == [("active", (18.0, 18.0))]
+    assert node.goals.on_cycle("reached", [])  # the truck arrived
+    rng = np.random.default_rng(2)
+    for _ in range(10):
+        node._on_goal(goal_msg(*(18.0 + rng.uniform(-0.01, 0.01, 2))))
+    assert node.goals.status.state == "reached" and node.goals.status.goal == (18.0, 18.0)
+    assert len(published) == 1
+    node._on_goal(goal_msg(10.0, 18.0))  # moved beyond the tolerance: a new goal
+    assert [(s.state, s.goal) for s in published[1:]] == [("active", (10.0, 18.0))]

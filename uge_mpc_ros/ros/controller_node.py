@@ -332,7 +332,10 @@ class ControllerNode(LifecycleNode):
             if any(p.name in ("goal_x", "goal_y", "goal_enabled") for p in ours):
                 # one call per change: the navigator tells a moved goal from the same one re-sent
                 self.navigator.set_goal(goal, yaw)
-        if changed and self.goals.set_goal(goal):
+        # the goal in force: a re-sent goal within the tolerances leaves the navigator's goal (and
+        # its reached latch) as it was, and so ~/goal_status too (it flapped to active and back)
+        in_force = self.navigator.goal if self.navigator is not None else goal
+        if changed and self.goals.set_goal(in_force):
             self._publish_goal_status()
         self._config_dirty = True
 
