@@ -138,3 +138,20 @@ def test_changes_that_weaken_safety_are_announced():
     for off in ({"cost.lambda_obs": 0.0}, {"cost.c_collided": 0.0}):
         [note] = safety_notes({**vehicle_file, **off})
         assert "obstacle cost is OFF" in note
+
+
+def test_a_sweep_wholly_past_the_extrapolation_cap_uses_the_prediction_not_the_held_pose():
+    """Beams measured after the newest odometry move on at its velocity for up to 0.2 s
+    (input_gate.MAX_EXTRAPOLATION_NS); a sweep lying wholly beyond that had first and last beam
+    poses equal (one segment) and was fused from the pose held at the newest odometry instead."""
+    from uge_mpc_ros.input_gate import MAX_EXTRAPOLATION_NS, GateConfig, InputGate
+    from uge_mpc_ros.odometry import TrackConfig
+
+    gate = InputGate(GateConfig(TrackConfig(), 0.5, 0.1), [], lambda: None)
+    for k in range(6):  # 2 m/s along x every 10 ms up to 50 ms (x = 0.1 m)
+        gate.on_odom(k * 10 * MS, np.array([0.02 * k, 0.0, 0.0]))
+    sweep = Scan(np.full(100, 3.0), -math.pi, 2 * math.pi / 100, 0.1, 10.0, time_increment=1e-5)
+    gate.on_scan(300 * MS, sweep)  # 0.25 s after the newest odometry, within stale_timeout
+    [(_, _, pose)] = list(gate.take_scans(310 * MS))
+    expected = 0.1 + 2.0 * MAX_EXTRAPOLATION_NS * 1e-9
+    np.testing.assert_allclose(np.atleast_2d(pose)[:, :2], [[expected, 0.0]], atol=1e-9)

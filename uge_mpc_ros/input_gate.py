@@ -273,8 +273,8 @@ class InputGate:
             return pose
         moved, turned = float(np.hypot(*(last[:2] - first[:2]))), abs(wrap(float(last[2] - first[2])))
         segments = min(n, MAX_SEGMENTS, max(math.ceil(moved / DESKEW_STEP_M), math.ceil(turned / DESKEW_STEP_RAD), 1))
-        if segments == 1:
-            return pose
+        if segments == 1:  # no motion over the sweep; past the newest odometry, the prediction, not the held pose
+            return first
         poses = []
         for idx in np.array_split(np.arange(n), segments):
             p = self._beam_pose(stamp + int(float(times[idx[len(idx) // 2]]) * 1e9))
