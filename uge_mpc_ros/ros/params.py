@@ -334,8 +334,9 @@ def safety_notes(values: Mapping[str, Any]) -> list[str]:
     if not v["vehicle.actuator_limits"]:
         notes.append("vehicle.actuator_limits is false: plans and commands ignore the actuator's rate limits")
     if float(v["cost.lambda_obs"]) == 0.0 or float(v["cost.c_collided"]) == 0.0:
-        notes.append(f"obstacle cost is OFF (cost.lambda_obs {v['cost.lambda_obs']:g}, cost.c_collided "
-                     f"{v['cost.c_collided']:g}): plans ignore obstacles, only the collision monitor stops")
+        notes.append(f"obstacle cost is OFF or a collision is free (cost.lambda_obs {v['cost.lambda_obs']:g}, "
+                     f"cost.c_collided {v['cost.c_collided']:g}): plans may drive into obstacles, only the "
+                     f"collision monitor stops")
     return notes
 
 
