@@ -10,6 +10,7 @@ mutant.
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from uge_mpc_ros.lidar import LidarConfig, simulate_scan
 from uge_mpc_ros.world import World
@@ -31,3 +32,36 @@ class TestLidarNoiseOnHitsOnly:
         assert 0 < hits.sum() < 40  # the post ahead; everything else is out of range
         np.testing.assert_array_equal(np.isfinite(noisy), hits)
         assert np.all(np.abs(noisy[hits] - clean[hits]) < 0.2) and not np.array_equal(noisy[hits], clean[hits])
+
+
+class TestSimDelaysShorterThanThePeriod:
+    """b15_sim_delays_equal_period_accepted: ``SimConfig`` needs cycle_delay + command_delay
+    *shorter* than the control period (its message); delays that add up to exactly the period
+    (a command arriving as the next cycle starts) are refused, just shorter ones accepted."""
+
+    def test_delays_adding_up_to_the_period_are_refused(self):
+        from uge_mpc_ros.sim.closed_loop import SimConfig
+
+        period = SimConfig().control_period
+        with pytest.raises(ValueError, match="shorter than the control period"):
+            SimConfig(cycle_delay=period / 2, command_delay=period / 2)
+        with pytest.raises(ValueError, match="shorter than the control period"):
+            SimConfig(command_delay=period)
+        assert SimConfig(cycle_delay=period / 2, command_delay=period / 2 - 0.01).command_delay == period / 2 - 0.01
+
+
+class TestTableOneIterationsOverSuccesses:
+    """b15_bench_to_iters_over_failures: Table I's iterations, like its times, are over the
+    successful trials only (``bench.to.summarise``'s docstring): a failure spends max_iters."""
+
+    def test_mean_iterations_leave_the_failures_out(self):
+        from uge_mpc_ros.bench.to import summarise
+
+        def trial(k, success, iterations):
+            return {"world": "w", "goal": [1.0, 2.0], "method": "uge", "goal_index": 0, "success": success,
+                    "iterations": iterations, "wall_s": 0.1 * (k + 1), "cpu_s": 0.1 * (k + 1)}
+
+        trials = [trial(0, True, 4), trial(1, True, 8), trial(2, False, 100)]
+        [row] = summarise(trials).values()
+        assert row["n"] == 3 and row["sr"] == pytest.approx(2 / 3)
+        assert row["iters"] == 6.0 and row["time"] == pytest.approx(0.15)
