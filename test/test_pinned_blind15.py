@@ -65,3 +65,24 @@ class TestTableOneIterationsOverSuccesses:
         [row] = summarise(trials).values()
         assert row["n"] == 3 and row["sr"] == pytest.approx(2 / 3)
         assert row["iters"] == 6.0 and row["time"] == pytest.approx(0.15)
+
+
+class TestRecoveryNanRankIsWorst:
+    """b15_recovery_nan_rank_best: a way back whose end the navigator cannot rank (NaN: no
+    cost-to-go there) ranks worst, never best; ``_escape`` keeps straight back unless another way
+    scores lower. With the mutant NaN became 0 and the unrankable way won."""
+
+    def test_an_unrankable_way_back_is_not_taken(self):
+        from test_recovery_steer import NORTH, STEER, VEHICLE as V, window
+
+        from uge_mpc_ros.recovery import Recovery
+
+        seen = []
+
+        def rank(ends):
+            seen.append(len(ends))
+            return np.array([1.0, np.nan, 2.0])[: len(ends)]
+
+        action = Recovery().held(2 * 10**9, 1.5, "held", STEER, V, 0.05, NORTH, window(), rank)
+        assert seen == [3]  # all three ways free and ranked
+        assert action.kind == "reverse" and action.command.tolist() == [-0.5, 0.0]  # straight back

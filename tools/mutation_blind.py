@@ -263,6 +263,10 @@ EQUIVALENT: dict[str, str] = {
         "is already >= 0 there, ActuatorModel.feasible_step brings a previous command outside the range "
         "back at the rate limits (the lower clip is min(lower, previous)), and a vehicle that reverses "
         "itself has one actuator for both"),
+    "b15_trajopt_success_with_collision": (
+        "cost.trajectory_rules gives reached = first_goal < first_hit and collided = first_hit <= end with "
+        "end = first_goal when reached: a reached plan never collided, so 'reached and not collided' is "
+        "'reached'"),
 }
 
 
