@@ -155,3 +155,19 @@ def test_a_sweep_wholly_past_the_extrapolation_cap_uses_the_prediction_not_the_h
     [(_, _, pose)] = list(gate.take_scans(310 * MS))
     expected = 0.1 + 2.0 * MAX_EXTRAPOLATION_NS * 1e-9
     np.testing.assert_allclose(np.atleast_2d(pose)[:, :2], [[expected, 0.0]], atol=1e-9)
+
+
+@pytest.mark.parametrize("after_ms, moved", [(30, 0.06), (100, 0.2), (300, 0.4)])
+def test_an_instantaneous_scan_past_the_newest_odometry_is_fused_from_the_predicted_pose(after_ms, moved):
+    """A scan stamped after the newest odometry (a driver late by a few samples) was fused from
+    the pose held at the newest odometry; it is now moved on at the newest velocity, for up to
+    0.2 s (MAX_EXTRAPOLATION_NS, as the beams of a sweep are), then held."""
+    from uge_mpc_ros.input_gate import GateConfig, InputGate
+    from uge_mpc_ros.odometry import TrackConfig
+
+    gate = InputGate(GateConfig(TrackConfig(), 0.5, 0.1), [], lambda: None)
+    for k in range(6):  # 2 m/s along x every 10 ms up to 50 ms (x = 0.1 m)
+        gate.on_odom(k * 10 * MS, np.array([0.02 * k, 0.0, 0.0]))
+    gate.on_scan((50 + after_ms) * MS, wall_scan())
+    [(_, _, pose)] = list(gate.take_scans((60 + after_ms) * MS))
+    np.testing.assert_allclose(pose, [0.1 + moved, 0.0, 0.0], atol=1e-9)

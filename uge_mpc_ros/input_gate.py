@@ -242,6 +242,8 @@ class InputGate:
             pose = self.pose_at(stamp) if reason is None else None
             if pose is not None and scan.time_increment != 0.0:
                 pose = self._sweep_poses(stamp, scan, pose)
+            elif pose is not None:  # past the newest odometry: moved on at its velocity (capped), not held
+                pose = self._beam_pose(stamp)
             if reason is None and pose is None:
                 pending = self.odom.jump_pending_since is not None
                 reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp"
