@@ -1,15 +1,13 @@
 """tools/paired_bench_results.py: paired figures of two `bench mpc` results files (docs/results.md)."""
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-spec = importlib.util.spec_from_file_location("paired_bench_results", ROOT / "tools/paired_bench_results.py")
-tool = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(tool)
+from tool_module import load_tool
+
+tool = load_tool("paired_bench_results")
 
 
 def trial(method, world, run, reason, time=None, stops=0):

@@ -1,15 +1,12 @@
 """tools/paired_demo_reports.py: the paired figures of docs/algorithms-notes.md's monitor-term table."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-spec = importlib.util.spec_from_file_location("paired_demo_reports", ROOT / "tools/paired_demo_reports.py")
-tool = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(tool)
+from tool_module import load_tool
+
+tool = load_tool("paired_demo_reports")
 
 
 def row(world, seed, outcome, stops, arrival=None, hold=0):

@@ -28,12 +28,9 @@ RETEXTED = {"svmpc.num_particles": "svmpc: SVGD particles", "uge.num_particles":
 
 
 def _load_snapshot_tool():
-    import importlib.util
+    from tool_module import load_tool
 
-    spec = importlib.util.spec_from_file_location("param_snapshot", ROOT / "tools/param_snapshot.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("param_snapshot")
 
 
 # -- the generated table is the hand-written one it replaced ------------------------------------

@@ -10,9 +10,7 @@ message's promise, a parameter's description or range) states, and fails on the 
 
 from __future__ import annotations
 
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,14 +20,11 @@ from uge_mpc_ros.controllers import make_config
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.frames import TransformTree
 
-ROOT = Path(__file__).resolve().parents[1]
+from tool_module import load_tool
 
 
 def _tool(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool(name)
 
 
 # -- numerical core ------------------------------------------------------------------------------

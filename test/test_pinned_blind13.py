@@ -10,8 +10,6 @@ fails on the named mutant.
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -19,16 +17,13 @@ import pytest
 
 from uge_mpc_ros.dynamics import VehicleConfig
 
-ROOT = Path(__file__).resolve().parents[1]
+from tool_module import load_tool
 VEHICLE = VehicleConfig()
 NS = 1_000_000_000
 
 
 def _tool(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool(name)
 
 
 # -- numerical core ------------------------------------------------------------------------------

@@ -2,20 +2,16 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 
-TOOL = Path(__file__).resolve().parents[1] / "tools" / "selection_ablation.py"
+from tool_module import load_tool
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("selection_ablation", TOOL)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("selection_ablation")
 
 
 def _write(out: Path, selection: str, solved: dict[tuple[str, int], list[bool]], rollouts: int = 493) -> None:

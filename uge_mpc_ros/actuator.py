@@ -53,14 +53,14 @@ class ActuatorModel:
     def cap_speed(self, cap: float | None) -> None:
         """|speed| <= ``cap`` (m/s, >= 0) in every projected sequence from now on, within the
         vehicle's own range; None: that range again."""
+        if cap == self.speed_cap:  # the navigator calls this every cycle, mostly with None (NaN never equals)
+            return
         lower, upper = self.vehicle.speed_low, self.vehicle.v_max
         if cap is not None:
             cap = float(cap)
             if not (math.isfinite(cap) and cap >= 0.0):
                 raise ValueError(f"speed cap={cap!r} must be a finite speed >= 0 (m/s)")
             lower, upper = max(lower, -cap), min(upper, cap)
-        if cap == self.speed_cap:  # the navigator calls this every cycle, mostly with None
-            return
         self.speed_cap = cap
         self.lower = np.array([lower, self.lower[1]])
         self.upper = np.array([upper, self.upper[1]])

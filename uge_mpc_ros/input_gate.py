@@ -239,11 +239,11 @@ class InputGate:
     def _admit(self, queued: list[Queued], now_ns: int) -> Iterator[Admitted]:
         for stamp, scan in queued:
             reason = self.scan_problem(stamp, scan, now_ns)
-            pose = self.pose_at(stamp) if reason is None else None
+            # an instantaneous scan past the newest odometry: moved on at its velocity (capped), not held
+            pose = None if reason is not None else self._beam_pose(stamp) if scan.time_increment == 0.0 \
+                else self.pose_at(stamp)
             if pose is not None and scan.time_increment != 0.0:
                 pose = self._sweep_poses(stamp, scan, pose)
-            elif pose is not None:  # past the newest odometry: moved on at its velocity (capped), not held
-                pose = self._beam_pose(stamp)
             if reason is None and pose is None:
                 pending = self.odom.jump_pending_since is not None
                 reason = "scan refused: " + ("odometry jump not yet confirmed" if pending else "no odometry at its stamp"

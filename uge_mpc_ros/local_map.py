@@ -247,33 +247,3 @@ class RollingCostmap:
             self._cached = Costmap(self.occupied, self.config.resolution, self.origin, self.footprint,
                                    self.config.inflation, outside_cost=0.0)
         return self._cached
-
-
-def _timing(repeats: int = 60) -> None:
-    """``python -m uge_mpc_ros.local_map``: median time of one scan's update on mpc_1, the compiled
-    clearing against the numpy reference, alternating in one process."""
-    import time
-
-    from .lidar import LidarConfig, simulate_scan
-    from .world import World, resolve_world_path
-
-    world, lidar = World.load(resolve_world_path("mpc_1")), LidarConfig()
-    poses = [np.array(p) for p in ((2.0, 2.0, 1.5), (5.0, 6.0, 0.7), (9.0, 9.5, 0.8))]
-    scans = [simulate_scan(world, pose, lidar, None) for pose in poses]
-    grids = {"compiled": RollingCostmap(), "numpy": RollingCostmap()}
-    grids["numpy"]._cleared = grids["numpy"]._cleared_numpy  # the reference path on this instance
-    times: dict[str, list[float]] = {name: [] for name in grids}
-    for i in range(repeats):
-        for name, grid in grids.items():
-            pose, scan = poses[i % len(poses)], scans[i % len(poses)]
-            start = time.perf_counter()
-            grid.update(pose, scan, lidar.angle_min, lidar.angle_increment, lidar.range_min, lidar.range_max,
-                        lidar.mount)
-            times[name].append(time.perf_counter() - start)
-    same = np.array_equal(grids["compiled"].log_odds, grids["numpy"].log_odds)
-    print(", ".join(f"{name} {1e3 * float(np.median(t)):.2f} ms" for name, t in times.items())
-          + f" per scan update ({lidar.num_beams} beams, {repeats} scans each); same map: {same}")
-
-
-if __name__ == "__main__":
-    _timing()
