@@ -276,7 +276,8 @@ def _cycle(**changes) -> Cycle:
                   acceleration=2.5, steering_rate=1.75, emergency=True, requested=np.array([2.0, 0.0]),
                   command_in_effect=np.array([1.0, -0.0625]), deadline_miss=False, rollouts=513,
                   best_cost=1234.56789, goal_distance=3.14159, clearance=0.98765, odom_stamp_ns=3_400_000_000,
-                  scan_stamp_ns=3_450_000_000, scans_fused=2, goal_status="pursuing", no_progress=False,
+                  scan_stamp_ns=3_450_000_000, scans_fused=2, scans_fused_ns=(3_440_000_000, 3_450_000_000),
+                  odom_offered_ns=(3_350_000_000, 3_400_000_000), goal_status="pursuing", no_progress=False,
                   faults=["odometry jump", "scan in the future", "odometry jump"])
     values.update(changes)
     return Cycle(**values)
@@ -287,6 +288,7 @@ EXPECTED_VALUES = {
     "goal_distance": "3.1416", "clearance": "0.9877", "v": "1.25", "delta": "-0.125", "deadline_miss": "0",
     "emergency": "1", "prev_v": "1.0", "prev_delta": "-0.0625", "acceleration": "2.5", "steering_rate": "1.75",
     "odom_stamp_ns": "3400000000", "scan_stamp_ns": "3450000000", "scans_fused": "2", "goal": "pursuing",
+    "scans_fused_ns": "3440000000,3450000000", "odom_offered_ns": "3350000000,3400000000",
     "fault": "odometry jump | scan in the future", "faults": "3", "cycles": "41", "safety_stops": "2",
 }
 
@@ -300,7 +302,8 @@ CYCLE_KEYS = {"status": "status", "command": "v", "compute_s": "compute_ms", "ac
               "steering_rate": "steering_rate", "emergency": "emergency", "command_in_effect": "prev_v",
               "deadline_miss": "deadline_miss", "rollouts": "rollouts", "best_cost": "best_cost",
               "goal_distance": "goal_distance", "clearance": "clearance", "odom_stamp_ns": "odom_stamp_ns",
-              "scan_stamp_ns": "scan_stamp_ns", "scans_fused": "scans_fused", "goal_status": "goal", "faults": "faults"}
+              "scan_stamp_ns": "scan_stamp_ns", "scans_fused": "scans_fused", "goal_status": "goal", "faults": "faults",
+              "scans_fused_ns": "scans_fused_ns", "odom_offered_ns": "odom_offered_ns"}
 
 
 def test_the_diagnostics_carry_every_cycle_value_by_hand() -> None:

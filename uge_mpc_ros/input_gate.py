@@ -23,6 +23,9 @@ from .odometry import OdometryTracker, TrackConfig, wrap
 
 MAX_CLOCK_SKEW_NS = 200_000_000
 MAX_DEFERRED_ODOM = 64
+# A cycle records the stamps of the odometry offered since the previous one (replay offers the
+# same); beyond this many (a flood) it records none and replay falls back to "all up to the stamp".
+MAX_RECORDED_ODOM = 64
 MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
 MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
 # Deskew: a sweep is fused in up to this many beam segments, each from the pose at its middle
@@ -137,6 +140,7 @@ class InputGate:
         self.odom_refused = 0
         self.scans_refused = 0  # flood-capped, bad header, bad stamp, no pose
         self.tracks_restarted = 0  # odometry gaps and confirmed jumps
+        self._offered: list[int] = []  # stamps given to on_odom since the last take_offered_odom
 
     def configure(self, config: GateConfig) -> None:
         self.config = config
@@ -152,6 +156,8 @@ class InputGate:
         """Take one odometry message; returns why it was refused (None: accepted, or held for
         the next cycle)."""
         stamp_ns = int(stamp_ns)
+        if len(self._offered) <= MAX_RECORDED_ODOM:  # one more marks a flood; memory stays bounded
+            self._offered.append(stamp_ns)
         pose = np.asarray(pose, dtype=float)
         if pose.shape != (3,) or not np.isfinite(pose).all():
             return self.refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
@@ -180,6 +186,13 @@ class InputGate:
             self.faults.append(verdict.new_track)
             self._on_new_track()
         return None
+
+    def take_offered_odom(self) -> tuple[int, ...] | None:
+        """The stamps of the odometry offered since the last call, in arrival order (refused ones
+        too: replay offers them and the gate refuses them again); None after a flood of more than
+        ``MAX_RECORDED_ODOM``. A transport that lost a message the recorder kept is then visible."""
+        offered, self._offered = self._offered, []
+        return tuple(offered) if len(offered) <= MAX_RECORDED_ODOM else None
 
     def refuse_odom(self, reason: str) -> str:
         """Count and name refused odometry (also the node's frame checks, before the gate)."""

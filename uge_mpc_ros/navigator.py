@@ -238,6 +238,8 @@ class Cycle:
     odom_stamp_ns: int = -1
     scan_stamp_ns: int = -1  # newest scan fused so far
     scans_fused: int = 0  # in this cycle
+    scans_fused_ns: tuple[int, ...] = ()  # their stamps
+    odom_offered_ns: tuple[int, ...] | None = ()  # odometry stamps given since the last cycle (None: a flood)
     pose: np.ndarray | None = None  # the state the controller planned from
     plan: Plan | None = None
     costmap: Costmap | None = None
@@ -417,6 +419,8 @@ class Navigator:
         out.faults = self._faults.copy()
         self._faults.clear()  # cleared in place: the gate and the fusion append to this list
         out.scans_fused = fused or 0
+        out.scans_fused_ns = tuple(self.fusion.fused_ns)  # what reached the map, also if fusion raised
+        out.odom_offered_ns = self.gate.take_offered_odom()
         out.scan_stamp_ns = self.last_scan_ns
         out.requested = out.command
         out.command_in_effect = self.stage.previous.copy()  # the rate limits start here (replay resets to it)

@@ -181,7 +181,7 @@ def test_offline_replay_of_the_run_reproduces_its_commands(run):
     # evidence for a failure: the recorder (best-effort /scan) must hold every scan the node fused
     fused = sum(c["scans_fused"] for c in run.cycles)
     assert not differ, (f"{len(differ)} of {len(result.cycles)} cycles differ from cycle {differ[0]} on; "
-                        f"scans in the bag {run.bag_counts.get('/scan')}, fused by the node {fused}")
+                        f"scans in the bag {run.bag_counts.get('/scan')}, fused by the node {fused}; notes {result.notes}")
     assert result.summary()["min_clearance_m"] > 0.0
 
 

@@ -267,7 +267,10 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
            {"prev_v": repr(float(cycle.command_in_effect[0])), "prev_delta": repr(float(cycle.command_in_effect[1]))}),
         "acceleration": repr(float(cycle.acceleration)), "steering_rate": repr(float(cycle.steering_rate)),
         "odom_stamp_ns": str(cycle.odom_stamp_ns), "scan_stamp_ns": str(cycle.scan_stamp_ns),
-        "scans_fused": str(cycle.scans_fused), "goal": cycle.goal_status,
+        "scans_fused": str(cycle.scans_fused), "scans_fused_ns": ",".join(map(str, cycle.scans_fused_ns)),
+        # the inputs by stamp, for an exact replay (a flood of odometry: the key is left out)
+        **({} if cycle.odom_offered_ns is None else {"odom_offered_ns": ",".join(map(str, cycle.odom_offered_ns))}),
+        "goal": cycle.goal_status,
         "fault": " | ".join(dict.fromkeys(cycle.faults)), "faults": str(len(cycle.faults)),  # distinct reasons
         **{k: str(v) for k, v in totals.items()},
     }
@@ -307,6 +310,7 @@ _INT_KEYS = {"rollouts", "deadline_miss", "emergency", "odom_stamp_ns", "scan_st
              "deadline_misses", "late_cycles", "safety_stops", "scans_refused", "empty_scans", "invalid_beams",
              "odom_refused", "no_solution", "faults", "watchdog_stops", "level"}
 _STR_KEYS = {"status", "method", "goal", "fault"}
+_STAMP_LIST_KEYS = {"scans_fused_ns", "odom_offered_ns"}  # comma-separated stamps -> list[int]
 
 
 def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
@@ -320,6 +324,8 @@ def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
         for kv in status.values:
             if kv.key in _STR_KEYS:
                 rec[kv.key] = kv.value
+            elif kv.key in _STAMP_LIST_KEYS:
+                rec[kv.key] = [int(v) for v in kv.value.split(",") if v]
             elif kv.key in _INT_KEYS:
                 rec[kv.key] = int(kv.value)
             else:

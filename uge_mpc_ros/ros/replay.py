@@ -1,8 +1,9 @@
 """Offline, deterministic replay of a bag through the same :class:`Navigator` the node runs.
 
 With the controller's own diagnostics in the bag, every recorded cycle is re-run at its
-recorded time on exactly the odometry and scans it had used (the stamps are in the
-diagnostics) and with the parameter values the node had applied (``~/config``): the same
+recorded time on exactly the odometry it was offered and the scans it fused (their stamps are
+in the diagnostics; a bag of an older node, counts only: the odometry up to the cycle's stamp and
+the newest scans) and with the parameter values the node had applied (``~/config``): the same
 method and seed give the recorded commands again. A bag without them (another driver, another
 controller) is replayed on a fixed-rate grid from the first odometry, compared with the nearest
 recorded ``/drive``. The LiDAR mount comes from the bag's TF (``/tf_static`` and ``/tf``) as on
@@ -490,8 +491,6 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
 
     use_recorded = bool(data.cycles) and rate is None
     if use_recorded:
-        # The scans a cycle fused are the newest ``scans_fused`` up to its scan stamp: older ones
-        # in the bag arrived before the node had subscribed and never reached its map.
         schedule = [(r["stamp_ns"], r["odom_stamp_ns"], r["scan_stamp_ns"], r["scans_fused"]) for r in data.cycles]
         mode = "recorded cycles"
     else:
@@ -516,6 +515,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     nav.warm_up()
     applied = first_values
     oi = si = 0
+    odom_by_stamp, scan_by_stamp = _ByStamp(data.odom), _ByStamp(data.scans)
     last_mount: dict[str, Any] = {}  # frame -> the mount of its previous scan
     cycles: list[ReplayCycle] = []
     plans: list[np.ndarray] = []
@@ -529,13 +529,32 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
             if (g is None) != (current_goal is None) or (g is not None and not np.array_equal(g, current_goal)):
                 nav.set_goal(g)
                 current_goal = g
-        while oi < len(data.odom) and data.odom[oi][0] <= odom_until:
-            nav.on_odom(*data.odom[oi])
-            oi += 1
+        record = data.cycles[k] if use_recorded else {}
+        # The node's record names the odometry it was offered and the scans it fused, by stamp:
+        # exactly those are given, whatever the node's transport lost that the recorder kept.
+        # An older record (counts only): every odometry up to its stamp, and the newest
+        # ``scans_fused`` scans up to its scan stamp (older ones in the bag arrived before the
+        # node had subscribed and never reached its map).
+        if "odom_offered_ns" in record:
+            odom_given = odom_by_stamp.take(record["odom_offered_ns"])
+            last = max(record["odom_offered_ns"], default=-1)
+            while oi < len(data.odom) and data.odom[oi][0] <= last:
+                oi += 1
+        else:
+            first = oi
+            while oi < len(data.odom) and data.odom[oi][0] <= odom_until:
+                oi += 1
+            odom_given = data.odom[first:oi]
+        for odom in odom_given:
+            nav.on_odom(*odom)
         first = si
         while si < len(data.scans) and data.scans[si][0] <= scan_until:
             si += 1
-        for scan in data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]:
+        if "scans_fused_ns" in record:
+            scans_given = scan_by_stamp.take(record["scans_fused_ns"])
+        else:
+            scans_given = data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]
+        for scan in scans_given:
             previous = last_mount.get(scan[1].frame, ...)
             if previous is not ... and scan[1].mount != previous:
                 nav.map.clear()  # what this LiDAR fused with its previous mount is void (as on the node)
@@ -561,9 +580,39 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     if not any(c.scans_fused for c in cycles):
         why = _main_fault(cycles) or "no scan reached a cycle"
         raise ValueError(f"{path}: no scan on {data.scan_topic} could be used in {len(cycles)} cycles ({why})")
+    for what, index in (("odometry messages", odom_by_stamp), ("scans", scan_by_stamp)):
+        if index.missing:
+            data.notes.append(f"the bag lacks {index.missing} {what} the node used (first stamp {index.first_missing}): "
+                              f"the recorder lost them, and the cycles from then on may differ from the recorded ones")
     poses = np.array([p for _, p in data.odom])
     return ReplayResult(Path(path), mode, nav.settings.method, cycles, poses, costmap, plans,
                         nav.settings.navigator.period, data.notes)
+
+
+class _ByStamp:
+    """The bag's messages of one topic by header stamp, each given once: a stamp named twice
+    (a driver that repeats one) takes the next message with it; a stamp the bag lacks is counted."""
+
+    def __init__(self, items: list) -> None:
+        self._items: dict[int, list] = {}
+        for item in items:
+            self._items.setdefault(item[0], []).append(item)
+        self._used: dict[int, int] = {}
+        self.missing = 0
+        self.first_missing: int | None = None
+
+    def take(self, stamps: list[int]) -> list:
+        out = []
+        for ns in stamps:
+            used = self._used.get(ns, 0)
+            candidates = self._items.get(ns, [])
+            if used < len(candidates):
+                out.append(candidates[used])
+                self._used[ns] = used + 1
+            else:
+                self.missing += 1
+                self.first_missing = ns if self.first_missing is None else self.first_missing
+        return out
 
 
 def _grid(data: BagData, step: int, gap: int) -> list[int]:
