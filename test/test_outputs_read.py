@@ -23,7 +23,7 @@ from uge_mpc_ros.controllers import Plan
 from uge_mpc_ros.costmap import CircleFootprint, Costmap, InflationConfig
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.lidar import LidarConfig
-from uge_mpc_ros.navigator import Cycle
+from uge_mpc_ros.navigator import Cycle, Offered
 from uge_mpc_ros.ros import conversions as cv
 from uge_mpc_ros.ros.footprint import footprint_msg
 
@@ -276,8 +276,8 @@ def _cycle(**changes) -> Cycle:
                   acceleration=2.5, steering_rate=1.75, emergency=True, requested=np.array([2.0, 0.0]),
                   command_in_effect=np.array([1.0, -0.0625]), deadline_miss=False, rollouts=513,
                   best_cost=1234.56789, goal_distance=3.14159, clearance=0.98765, odom_stamp_ns=3_400_000_000,
-                  scan_stamp_ns=3_450_000_000, scans_fused=2, scans_fused_ns=(3_440_000_000, 3_450_000_000),
-                  odom_offered_ns=(3_350_000_000, 3_400_000_000), goal_status="pursuing", no_progress=False,
+                  scan_stamp_ns=3_450_000_000, scans_fused=2, scans_offered=Offered((3_440_000_000, 3_450_000_000), 2, 3_440_000_000, 3_450_000_000),
+                  odom_offered=Offered(None, 70, 3_300_000_000, 3_400_000_000), goal_status="pursuing", no_progress=False,
                   faults=["odometry jump", "scan in the future", "odometry jump"])
     values.update(changes)
     return Cycle(**values)
@@ -288,7 +288,7 @@ EXPECTED_VALUES = {
     "goal_distance": "3.1416", "clearance": "0.9877", "v": "1.25", "delta": "-0.125", "deadline_miss": "0",
     "emergency": "1", "prev_v": "1.0", "prev_delta": "-0.0625", "acceleration": "2.5", "steering_rate": "1.75",
     "odom_stamp_ns": "3400000000", "scan_stamp_ns": "3450000000", "scans_fused": "2", "goal": "pursuing",
-    "scans_fused_ns": "3440000000,3450000000", "odom_offered_ns": "3350000000,3400000000",
+    "scans_offered_ns": "3440000000,3450000000", "odom_offered_span_ns": "3300000000,3400000000,70",
     "fault": "odometry jump | scan in the future", "faults": "3", "cycles": "41", "safety_stops": "2",
 }
 
@@ -303,7 +303,7 @@ CYCLE_KEYS = {"status": "status", "command": "v", "compute_s": "compute_ms", "ac
               "deadline_miss": "deadline_miss", "rollouts": "rollouts", "best_cost": "best_cost",
               "goal_distance": "goal_distance", "clearance": "clearance", "odom_stamp_ns": "odom_stamp_ns",
               "scan_stamp_ns": "scan_stamp_ns", "scans_fused": "scans_fused", "goal_status": "goal", "faults": "faults",
-              "scans_fused_ns": "scans_fused_ns", "odom_offered_ns": "odom_offered_ns"}
+              "scans_offered": "scans_offered_ns", "odom_offered": "odom_offered_span_ns"}
 
 
 def test_the_diagnostics_carry_every_cycle_value_by_hand() -> None:

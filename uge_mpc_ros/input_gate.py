@@ -23,9 +23,9 @@ from .odometry import OdometryTracker, TrackConfig, wrap
 
 MAX_CLOCK_SKEW_NS = 200_000_000
 MAX_DEFERRED_ODOM = 64
-# A cycle records the stamps of the odometry offered since the previous one (replay offers the
-# same); beyond this many (a flood) it records none and replay falls back to "all up to the stamp".
-MAX_RECORDED_ODOM = 64
+# A cycle records the stamps of the odometry and scans offered since the previous one (replay
+# offers the same); beyond this many of one kind (a flood) only their count and stamp range.
+MAX_RECORDED_STAMPS = 64
 MAX_BEAMS = 20_000  # more than any 2D LiDAR; bounds the cost of one map update
 MAX_SCANS_PER_CYCLE = 8  # a flood of scans (a driver gone mad) must not stretch the cycle
 # Deskew: a sweep is fused in up to this many beam segments, each from the pose at its middle
@@ -66,6 +66,40 @@ class Scan:
         n, ti = np.asarray(self.ranges).size, self.time_increment
         order = np.arange(n) if ti >= 0 else np.arange(n)[::-1]
         return order * abs(ti)
+
+
+@dataclass(frozen=True)
+class Offered:
+    """The stamps of the messages of one kind given to the gate since the previous cycle, in
+    arrival order, refused ones too (``stamps``; None after a flood of more than
+    ``MAX_RECORDED_STAMPS``: then only ``count`` and the range ``low`` .. ``high``)."""
+
+    stamps: tuple[int, ...] | None = ()
+    count: int = 0
+    low: int = -1
+    high: int = -1
+
+
+class _OfferLog:
+    def __init__(self) -> None:
+        self._clear()
+
+    def _clear(self) -> None:
+        self._stamps: list[int] = []
+        self._count, self._low, self._high = 0, -1, -1
+
+    def add(self, stamp_ns: int) -> None:
+        self._low = stamp_ns if self._count == 0 else min(self._low, stamp_ns)
+        self._high = stamp_ns if self._count == 0 else max(self._high, stamp_ns)
+        self._count += 1
+        if self._count <= MAX_RECORDED_STAMPS:  # memory stays bounded in a flood
+            self._stamps.append(stamp_ns)
+
+    def take(self) -> Offered:
+        out = Offered(tuple(self._stamps) if self._count <= MAX_RECORDED_STAMPS else None,
+                      self._count, self._low, self._high)
+        self._clear()
+        return out
 
 
 @dataclass(frozen=True)
@@ -140,7 +174,9 @@ class InputGate:
         self.odom_refused = 0
         self.scans_refused = 0  # flood-capped, bad header, bad stamp, no pose
         self.tracks_restarted = 0  # odometry gaps and confirmed jumps
-        self._offered: list[int] = []  # stamps given to on_odom since the last take_offered_odom
+        # what was given since the last cycle, for its record (replay gives the same: a message the
+        # node's transport lost, but the recorder kept, is then not given)
+        self.odom_offered, self.scans_offered = _OfferLog(), _OfferLog()
 
     def configure(self, config: GateConfig) -> None:
         self.config = config
@@ -156,8 +192,7 @@ class InputGate:
         """Take one odometry message; returns why it was refused (None: accepted, or held for
         the next cycle)."""
         stamp_ns = int(stamp_ns)
-        if len(self._offered) <= MAX_RECORDED_ODOM:  # one more marks a flood; memory stays bounded
-            self._offered.append(stamp_ns)
+        self.odom_offered.add(stamp_ns)
         pose = np.asarray(pose, dtype=float)
         if pose.shape != (3,) or not np.isfinite(pose).all():
             return self.refuse_odom(f"odom refused: non-finite pose {np.round(pose, 3).tolist()}")
@@ -186,13 +221,6 @@ class InputGate:
             self.faults.append(verdict.new_track)
             self._on_new_track()
         return None
-
-    def take_offered_odom(self) -> tuple[int, ...] | None:
-        """The stamps of the odometry offered since the last call, in arrival order (refused ones
-        too: replay offers them and the gate refuses them again); None after a flood of more than
-        ``MAX_RECORDED_ODOM``. A transport that lost a message the recorder kept is then visible."""
-        offered, self._offered = self._offered, []
-        return tuple(offered) if len(offered) <= MAX_RECORDED_ODOM else None
 
     def refuse_odom(self, reason: str) -> str:
         """Count and name refused odometry (also the node's frame checks, before the gate)."""
@@ -234,6 +262,7 @@ class InputGate:
     # -- scans ------------------------------------------------------------------------------------
     def on_scan(self, stamp_ns: int, scan: Scan) -> None:
         """Queue a scan; it is checked at the next cycle, when the time and its pose are known."""
+        self.scans_offered.add(int(stamp_ns))
         self._scans.append((int(stamp_ns), scan))
 
     def take_scans(self, now_ns: int) -> Iterator[Admitted]:

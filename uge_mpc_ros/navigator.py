@@ -30,7 +30,7 @@ from .costmap import Costmap
 from .dynamics import BicycleModel, VehicleConfig
 from .frames import MAX_MOUNT_OFFSET, PlanarMount
 from .goal import GOAL_IN_OBSTACLE, GOAL_OK, GOAL_OUTSIDE, NEW, SAME, GoalState, goal_status  # noqa: F401
-from .input_gate import STALE_ODOM, STALE_SCAN, WAITING, GateConfig, InputGate, Scan  # noqa: F401
+from .input_gate import STALE_ODOM, STALE_SCAN, WAITING, GateConfig, InputGate, Offered, Scan  # noqa: F401
 from .local_map import LocalMapConfig, RollingCostmap
 from .odometry import OdometryTracker, TrackConfig
 from .progress import ProgressChecker, ProgressConfig
@@ -238,8 +238,8 @@ class Cycle:
     odom_stamp_ns: int = -1
     scan_stamp_ns: int = -1  # newest scan fused so far
     scans_fused: int = 0  # in this cycle
-    scans_fused_ns: tuple[int, ...] = ()  # their stamps
-    odom_offered_ns: tuple[int, ...] | None = ()  # odometry stamps given since the last cycle (None: a flood)
+    odom_offered: Offered = Offered()  # the odometry given since the last cycle (stamps, for replay)
+    scans_offered: Offered = Offered()  # the scans given since the last cycle
     pose: np.ndarray | None = None  # the state the controller planned from
     plan: Plan | None = None
     costmap: Costmap | None = None
@@ -419,8 +419,7 @@ class Navigator:
         out.faults = self._faults.copy()
         self._faults.clear()  # cleared in place: the gate and the fusion append to this list
         out.scans_fused = fused or 0
-        out.scans_fused_ns = tuple(self.fusion.fused_ns)  # what reached the map, also if fusion raised
-        out.odom_offered_ns = self.gate.take_offered_odom()
+        out.odom_offered, out.scans_offered = self.gate.odom_offered.take(), self.gate.scans_offered.take()
         out.scan_stamp_ns = self.last_scan_ns
         out.requested = out.command
         out.command_in_effect = self.stage.previous.copy()  # the rate limits start here (replay resets to it)

@@ -30,7 +30,6 @@ class ScanFusion:
     def __init__(self, faults: list[str]) -> None:
         self.faults = faults
         self.last_scan_ns = -1  # the newest scan fused so far (-1: none)
-        self.fused_ns: list[int] = []  # the stamps the last ``fuse`` fused (also after it raised)
         self.refused = 0  # headers the map rejected, blind scans
         self.empty_scans = 0  # fused but without a single valid beam
         self.invalid_beams = 0  # NaN / negative / zero / below range_min values ignored
@@ -46,10 +45,8 @@ class ScanFusion:
 
     def fuse(self, scans: Iterable[Admitted], now_ns: int, local_map: RollingCostmap, mount: PlanarMount) -> int:
         """Fuse ``scans`` (stamp order, each with the base pose at its stamp) into ``local_map``
-        with their own mount or ``mount``; returns how many taught the map something, and
-        ``fused_ns`` holds their stamps (the cycle records them: replay fuses exactly these)."""
-        fused: list[int] = []
-        self.fused_ns = fused
+        with their own mount or ``mount``; returns how many taught the map something."""
+        fused = 0
         for stamp, scan, pose in scans:
             scan = self._without_body(scan, local_map, scan.mount or mount)
             near, blind = self._returns(scan, local_map)
@@ -73,8 +70,8 @@ class ScanFusion:
                 continue
             self._had_near[scan.frame] = near
             self.last_scan_ns = max(self.last_scan_ns, min(stamp, now_ns))
-            fused.append(int(stamp))
-        return len(fused)
+            fused += 1
+        return fused
 
     def _without_body(self, scan, local_map: RollingCostmap, mount: PlanarMount):
         """``scan`` with the returns from inside the footprint made invalid (NaN), reported once

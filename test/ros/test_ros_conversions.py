@@ -10,7 +10,7 @@ from uge_mpc_ros.controllers import make_controller
 from uge_mpc_ros.costmap import CircleFootprint, Costmap
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.lidar import LidarConfig
-from uge_mpc_ros.navigator import Cycle
+from uge_mpc_ros.navigator import Cycle, Offered
 from uge_mpc_ros.ros import conversions as cv
 from uge_mpc_ros.ros.bag import message_class, typestore
 
@@ -66,7 +66,8 @@ def _cycle_with_uge_plan() -> Cycle:
     plan = make_controller("uge", horizon=20, seed=1).step(np.zeros(3), cm, np.array([4.0, 0.0]))
     return Cycle(7_000_000_000, "driving", plan.command, compute_s=0.012, rollouts=plan.rollouts, best_cost=plan.cost,
                  goal_distance=4.0, clearance=0.8, odom_stamp_ns=6_900_000_000, scan_stamp_ns=6_950_000_000,
-                 scans_fused=1, scans_fused_ns=(6_950_000_000,), odom_offered_ns=(6_850_000_000, 6_900_000_000),
+                 scans_fused=1, scans_offered=Offered((6_950_000_000,), 1, 6_950_000_000, 6_950_000_000),
+                 odom_offered=Offered((6_900_000_000, 6_850_000_000), 2, 6_850_000_000, 6_900_000_000),
                  plan=plan, costmap=cm)
 
 
@@ -78,7 +79,7 @@ def test_diagnostics_round_trip():
     assert (rec["v"], rec["delta"]) == (float(cycle.command[0]), float(cycle.command[1]))  # exact, for replay
     assert rec["odom_stamp_ns"] == cycle.odom_stamp_ns and rec["scan_stamp_ns"] == cycle.scan_stamp_ns
     assert rec["rollouts"] == cycle.rollouts and rec["deadline_misses"] == 1
-    assert rec["scans_fused_ns"] == [6_950_000_000] and rec["odom_offered_ns"] == [6_850_000_000, 6_900_000_000]
+    assert rec["scans_offered_ns"] == [6_950_000_000] and rec["odom_offered_ns"] == [6_900_000_000, 6_850_000_000]
     assert rec["compute_ms"] == pytest.approx(12.0)
 
 

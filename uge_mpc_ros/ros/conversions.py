@@ -19,6 +19,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from ..costmap import Costmap
+from ..input_gate import Offered
 from ..lidar import LidarConfig
 from ..navigator import Cycle, Scan
 from .node_status import ERROR, OK, WARN, level_of
@@ -267,10 +268,9 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
            {"prev_v": repr(float(cycle.command_in_effect[0])), "prev_delta": repr(float(cycle.command_in_effect[1]))}),
         "acceleration": repr(float(cycle.acceleration)), "steering_rate": repr(float(cycle.steering_rate)),
         "odom_stamp_ns": str(cycle.odom_stamp_ns), "scan_stamp_ns": str(cycle.scan_stamp_ns),
-        "scans_fused": str(cycle.scans_fused), "scans_fused_ns": ",".join(map(str, cycle.scans_fused_ns)),
-        # the inputs by stamp, for an exact replay (a flood of odometry: the key is left out)
-        **({} if cycle.odom_offered_ns is None else {"odom_offered_ns": ",".join(map(str, cycle.odom_offered_ns))}),
-        "goal": cycle.goal_status,
+        "scans_fused": str(cycle.scans_fused), "goal": cycle.goal_status,
+        # the inputs by stamp, for an exact replay
+        **_offered_values("odom_offered", cycle.odom_offered), **_offered_values("scans_offered", cycle.scans_offered),
         "fault": " | ".join(dict.fromkeys(cycle.faults)), "faults": str(len(cycle.faults)),  # distinct reasons
         **{k: str(v) for k, v in totals.items()},
     }
@@ -282,6 +282,13 @@ def diagnostics_msg(cycle: Cycle, method: str, totals: dict[str, int], hardware_
     msg.header.stamp = to_stamp(cycle.stamp_ns)
     msg.status = [status]
     return msg
+
+
+def _offered_values(key: str, offered: Offered) -> dict[str, str]:
+    """``<key>_ns``: the stamps, comma-separated; after a flood ``<key>_span_ns``: low,high,count."""
+    if offered.stamps is None:
+        return {f"{key}_span_ns": f"{offered.low},{offered.high},{offered.count}"}
+    return {f"{key}_ns": ",".join(map(str, offered.stamps))}
 
 
 def summary_msg(level: int, message: str, values: dict[str, Any], stamp: int, hardware_id: str,
@@ -310,11 +317,13 @@ _INT_KEYS = {"rollouts", "deadline_miss", "emergency", "odom_stamp_ns", "scan_st
              "deadline_misses", "late_cycles", "safety_stops", "scans_refused", "empty_scans", "invalid_beams",
              "odom_refused", "no_solution", "faults", "watchdog_stops", "level"}
 _STR_KEYS = {"status", "method", "goal", "fault"}
-_STAMP_LIST_KEYS = {"scans_fused_ns", "odom_offered_ns"}  # comma-separated stamps -> list[int]
+# comma-separated integers -> list[int]
+_STAMP_LIST_KEYS = {"odom_offered_ns", "scans_offered_ns", "odom_offered_span_ns", "scans_offered_span_ns"}
 
 
 def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
-    """The controller's cycle record from a DiagnosticArray, or None if it holds none."""
+    """The controller's cycle record from a DiagnosticArray, or None if it holds none; a value
+    that is not of its key's type raises ValueError naming the key (replay: one line, exit 2)."""
     for status in msg.status:
         if not status.name.endswith(f": {CYCLE_TASK}"):  # any node name: renamed nodes too
             continue
@@ -322,14 +331,18 @@ def parse_diagnostics(msg: Any) -> dict[str, Any] | None:
         level = status.level if isinstance(status.level, int) else int.from_bytes(status.level, "little")
         rec["level"] = level
         for kv in status.values:
-            if kv.key in _STR_KEYS:
-                rec[kv.key] = kv.value
-            elif kv.key in _STAMP_LIST_KEYS:
-                rec[kv.key] = [int(v) for v in kv.value.split(",") if v]
-            elif kv.key in _INT_KEYS:
-                rec[kv.key] = int(kv.value)
-            else:
-                rec[kv.key] = float(kv.value)
+            try:
+                if kv.key in _STR_KEYS:
+                    rec[kv.key] = kv.value
+                elif kv.key in _STAMP_LIST_KEYS:
+                    rec[kv.key] = [int(v) for v in kv.value.split(",")] if kv.value else []
+                elif kv.key in _INT_KEYS:
+                    rec[kv.key] = int(kv.value)
+                else:
+                    rec[kv.key] = float(kv.value)
+            except ValueError:
+                raise ValueError(f"/diagnostics cycle record at {rec['stamp_ns'] * 1e-9:.3f} s: key {kv.key!r} has the "
+                                 f"malformed value {kv.value[:60]!r}") from None
         return rec
     return None
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import json
 import math
 import re
-from bisect import bisect_right
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -77,6 +77,7 @@ class ReplayCycle:
 @dataclass
 class BagData:
     odom: list[tuple[int, np.ndarray]] = field(default_factory=list)  # by header stamp
+    odom_frames: dict[int, str] = field(default_factory=dict)  # header stamp -> header frame_id (the gate checks it)
     scans: list[tuple[int, Scan]] = field(default_factory=list)
     cycles: list[dict] = field(default_factory=list)  # the controller's diagnostics records
     configs: list[tuple[int, dict]] = field(default_factory=list)  # (applied_ns, values)
@@ -229,7 +230,8 @@ def _load_bag(path: str | Path, inputs: Inputs) -> BagData:
         if m.topic == odom_topic:
             odom_msgs.append((ns, cv.pose_of_odom(m.msg), m.msg.header.frame_id, m.msg.child_frame_id))
             # in the arrival order: a pose of another vehicle frame goes through the TF of its moment
-            events.append((m.log_ns, 1, "odom", (ns, odom_msgs[-1][1], m.msg.child_frame_id.lstrip("/"))))
+            events.append((m.log_ns, 1, "odom", (ns, odom_msgs[-1][1], m.msg.child_frame_id.lstrip("/"),
+                                                 m.msg.header.frame_id)))
         elif m.topic == scan_topic:
             events.append((m.log_ns, 1, "scan", (ns, cv.scan_of_msg(m.msg), m.msg.header.frame_id)))
         elif m.topic in tf_roles:
@@ -363,7 +365,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
     anchor: tuple[str, float, float] | None = None  # a goal sent in another frame: it follows that frame (as on the node)
     for log_ns, _, kind, payload in events:
         if kind == "odom":
-            ns, pose, child = payload
+            ns, pose, child, frame = payload
             if child and child != data.base_frame and np.isfinite(pose).all():  # as the node's _on_odom
                 pose, why = base_pose_through(tree, child, data.base_frame, pose)
                 if pose is None:
@@ -371,6 +373,7 @@ def _replay_tf(data: BagData, statics: list[tuple], events: list[tuple], chain: 
                     odom_refused[key] = odom_refused.get(key, 0) + 1
                     continue
             data.odom.append((ns, pose))
+            data.odom_frames[ns] = frame
         elif kind == "tf":
             taken = put(payload, False)
             if anchor is not None and data.goals:
@@ -514,8 +517,9 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     nav.set_goal(current_goal)
     nav.warm_up()
     applied = first_values
-    oi = si = 0
-    odom_by_stamp, scan_by_stamp = _ByStamp(data.odom), _ByStamp(data.scans)
+    records = data.cycles if use_recorded else []
+    odom_feed = _Feed(data.odom, "odometry messages", records, "odom_offered", data.notes)
+    scan_feed = _Feed(data.scans, "scans", records, "scans_offered", data.notes)
     last_mount: dict[str, Any] = {}  # frame -> the mount of its previous scan
     cycles: list[ReplayCycle] = []
     plans: list[np.ndarray] = []
@@ -530,30 +534,13 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
                 nav.set_goal(g)
                 current_goal = g
         record = data.cycles[k] if use_recorded else {}
-        # The node's record names the odometry it was offered and the scans it fused, by stamp:
-        # exactly those are given, whatever the node's transport lost that the recorder kept.
-        # An older record (counts only): every odometry up to its stamp, and the newest
-        # ``scans_fused`` scans up to its scan stamp (older ones in the bag arrived before the
-        # node had subscribed and never reached its map).
-        if "odom_offered_ns" in record:
-            odom_given = odom_by_stamp.take(record["odom_offered_ns"])
-            last = max(record["odom_offered_ns"], default=-1)
-            while oi < len(data.odom) and data.odom[oi][0] <= last:
-                oi += 1
-        else:
-            first = oi
-            while oi < len(data.odom) and data.odom[oi][0] <= odom_until:
-                oi += 1
-            odom_given = data.odom[first:oi]
-        for odom in odom_given:
-            nav.on_odom(*odom)
-        first = si
-        while si < len(data.scans) and data.scans[si][0] <= scan_until:
-            si += 1
-        if "scans_fused_ns" in record:
-            scans_given = scan_by_stamp.take(record["scans_fused_ns"])
-        else:
-            scans_given = data.scans[first:si] if fused is None else data.scans[max(first, si - fused):si]
+        for ns, pose in odom_feed.for_cycle(record, "odom_offered", odom_until):
+            nav.on_odom(ns, pose, data.odom_frames.get(ns, ""))
+        scans_given = scan_feed.for_cycle(record, "scans_offered", scan_until)
+        if "scans_offered_ns" not in record and "scans_offered_span_ns" not in record and fused is not None:
+            # an older node's record (counts only): the newest ``scans_fused`` up to its scan stamp
+            # (older ones in the bag arrived before the node had subscribed, never reaching its map)
+            scans_given = scans_given[len(scans_given) - fused:] if fused else []
         for scan in scans_given:
             previous = last_mount.get(scan[1].frame, ...)
             if previous is not ... and scan[1].mount != previous:
@@ -573,6 +560,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
                                   tuple(dict.fromkeys(c.faults))))
         if c.plan is not None and k % plan_every == 0:
             plans.append(c.plan.states)
+    data.notes += odom_feed.missing_notes() + scan_feed.missing_notes()
     try:
         costmap = nav.map.costmap()
     except RuntimeError:
@@ -580,39 +568,71 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
     if not any(c.scans_fused for c in cycles):
         why = _main_fault(cycles) or "no scan reached a cycle"
         raise ValueError(f"{path}: no scan on {data.scan_topic} could be used in {len(cycles)} cycles ({why})")
-    for what, index in (("odometry messages", odom_by_stamp), ("scans", scan_by_stamp)):
-        if index.missing:
-            data.notes.append(f"the bag lacks {index.missing} {what} the node used (first stamp {index.first_missing}): "
-                              f"the recorder lost them, and the cycles from then on may differ from the recorded ones")
     poses = np.array([p for _, p in data.odom])
     return ReplayResult(Path(path), mode, nav.settings.method, cycles, poses, costmap, plans,
                         nav.settings.navigator.period, data.notes)
 
 
-class _ByStamp:
-    """The bag's messages of one topic by header stamp, each given once: a stamp named twice
-    (a driver that repeats one) takes the next message with it; a stamp the bag lacks is counted."""
+class _Feed:
+    """One topic's messages of the bag (stamp first, in stamp order), handed to the cycles.
 
-    def __init__(self, items: list) -> None:
-        self._items: dict[int, list] = {}
+    A record of the node since issue 15 names what was given to its input gate since the
+    previous cycle: the stamps in arrival order (``<key>_ns``: each given once, a repeated stamp
+    takes the next message with it, one the bag lacks is counted), or after a flood the stamp
+    range (``<key>_span_ns``). Else (an older record, the grid): every message up to the stamp.
+    A bag that holds fewer than half of the named stamps (its odometry from another source than
+    the node's) is fed by time, with a note."""
+
+    def __init__(self, items: list, what: str, records: list[dict], key: str, notes: list[str]) -> None:
+        self.items, self.what = items, what
+        self.stamps = [item[0] for item in items]
+        self._next = 0  # the first message not yet handed out by time
+        self._by_stamp: dict[int, list] = {}
         for item in items:
-            self._items.setdefault(item[0], []).append(item)
+            self._by_stamp.setdefault(item[0], []).append(item)
         self._used: dict[int, int] = {}
-        self.missing = 0
-        self.first_missing: int | None = None
+        self.missing, self.first_missing = 0, -1
+        named = [ns for r in records for ns in r.get(f"{key}_ns", [])]
+        found = sum(ns in self._by_stamp for ns in set(named))
+        self.by_stamp = 2 * found >= len(set(named))
+        if not self.by_stamp:
+            notes.append(f"the bag holds {found} of the {len(set(named))} stamps of {what} the node's records name "
+                         f"(recorded from another source?): given by time, as for an older node's bag")
 
-    def take(self, stamps: list[int]) -> list:
+    def for_cycle(self, record: dict, key: str, until_ns: int) -> list:
+        if self.by_stamp and f"{key}_ns" in record:
+            return self._named(record[f"{key}_ns"])
+        if self.by_stamp and f"{key}_span_ns" in record and len(record[f"{key}_span_ns"]) == 3:
+            low, high, _ = record[f"{key}_span_ns"]
+            out = self.items[bisect_left(self.stamps, low):bisect_right(self.stamps, high)]
+            self._advance(high)
+            return out
+        first = self._next
+        self._advance(until_ns)
+        return self.items[first:self._next]
+
+    def _named(self, stamps: list[int]) -> list:
         out = []
         for ns in stamps:
-            used = self._used.get(ns, 0)
-            candidates = self._items.get(ns, [])
+            used, candidates = self._used.get(ns, 0), self._by_stamp.get(ns, [])
             if used < len(candidates):
                 out.append(candidates[used])
                 self._used[ns] = used + 1
             else:
                 self.missing += 1
-                self.first_missing = ns if self.first_missing is None else self.first_missing
+                self.first_missing = ns if self.first_missing < 0 else self.first_missing
+        self._advance(max(stamps, default=-1))
         return out
+
+    def _advance(self, until_ns: int) -> None:
+        self._next = max(self._next, bisect_right(self.stamps, until_ns))
+
+    def missing_notes(self) -> list[str]:
+        if not self.missing:
+            return []
+        return [f"the bag lacks {self.missing} {self.what} the node was given (first stamp {self.first_missing}): "
+                f"the recorder lost them, or this reader could not use them (stamp 0, no TF to the base frame); "
+                f"the cycles from then on may differ from the recorded ones"]
 
 
 def _grid(data: BagData, step: int, gap: int) -> list[int]:
