@@ -12,24 +12,13 @@ is replaced by the data it would have returned.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
+from scripted_inputs import MS, per_cycle, scan_at, stamp_of
 
 from uge_mpc_ros.local_map import RollingCostmap
-from uge_mpc_ros.navigator import Navigator, Scan
+from uge_mpc_ros.navigator import Navigator
 from uge_mpc_ros.ros import replay
 from uge_mpc_ros.ros.params import default_values, settings_from_values
-
-MS = 1_000_000
-INC = 2 * math.pi / 360
-
-
-def scan_at(stamp_ms: int) -> Scan:
-    ranges = np.full(360, np.inf)
-    ranges[0] = 1.0 + stamp_ms / 1000.0  # names the scan (a valid return behind the truck)
-    return Scan(ranges, -math.pi, INC, 0.15, 10.0)
-
 
 def fused_log(monkeypatch) -> list:
     """Every map update's scan (ms), with "|" for every cycle, as the Navigators run."""
@@ -37,8 +26,8 @@ def fused_log(monkeypatch) -> list:
     real_update, real_cycle = RollingCostmap.update, Navigator.cycle
 
     def update(self, pose, ranges, *args, **kwargs):
-        if math.isfinite(ranges[0]):  # not the warm-up's synthetic scan
-            log.append(round((float(ranges[0]) - 1.0) * 1000.0))
+        if stamp_of(ranges) is not None:  # not the warm-up's synthetic scan
+            log.append(stamp_of(ranges))
         return real_update(self, pose, ranges, *args, **kwargs)
 
     def cycle(self, now_ns):
@@ -49,17 +38,6 @@ def fused_log(monkeypatch) -> list:
     monkeypatch.setattr(RollingCostmap, "update", update)
     monkeypatch.setattr(Navigator, "cycle", cycle)
     return log
-
-
-def per_cycle(log: list) -> list[list[int]]:
-    out, current = [], []
-    for item in log:
-        if item == "|":
-            out.append(current)
-            current = []
-        else:
-            current.append(item)
-    return out
 
 
 def test_replay_fuses_exactly_the_scans_the_node_fused(monkeypatch):

@@ -18,22 +18,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pytest
+from scripted_inputs import MS, per_cycle, scan_at, stamp_of
 
 from uge_mpc_ros.input_gate import MAX_RECORDED_STAMPS, InputGate
-from uge_mpc_ros.navigator import Navigator, Scan
+from uge_mpc_ros.navigator import Navigator
 from uge_mpc_ros.ros import conversions as cv
 from uge_mpc_ros.ros import replay
 from uge_mpc_ros.ros.params import default_values, settings_from_values
 from uge_mpc_ros.scan_fusion import ScanFusion
 
-MS = 1_000_000
 GOAL = np.array([3.0, 1.0])
-
-
-def scan_at(stamp_ms: int) -> Scan:
-    ranges = np.full(360, np.inf)
-    ranges[0] = 1.0 + stamp_ms / 1000.0  # names the scan (a valid return behind the truck)
-    return Scan(ranges, -math.pi, 2 * math.pi / 360, 0.15, 10.0)
 
 
 def arc(t_ms: float) -> np.ndarray:
@@ -65,7 +59,7 @@ def gate_log(monkeypatch) -> list:
         return real_odom(self, stamp_ns, pose, frame)
 
     def on_scan(self, stamp_ns, scan):
-        log.append(("s", round((float(scan.ranges[0]) - 1.0) * 1000.0)))
+        log.append(("s", stamp_of(scan.ranges)))
         return real_scan(self, stamp_ns, scan)
 
     def cycle(self, now_ns):
@@ -76,17 +70,6 @@ def gate_log(monkeypatch) -> list:
     monkeypatch.setattr(InputGate, "on_scan", on_scan)
     monkeypatch.setattr(Navigator, "cycle", cycle)
     return log
-
-
-def per_cycle(log: list) -> list[list]:
-    out, current = [], []
-    for item in log:
-        if item == "|":
-            out.append(current)
-            current = []
-        else:
-            current.append(item)
-    return out
 
 
 def run_node(script: Script, log: list) -> tuple[replay.BagData, list, list]:
@@ -168,8 +151,7 @@ def test_a_cycle_whose_scan_fusion_raised_is_replayed_as_it_ran(monkeypatch):
     real_update = ScanFusion._update
 
     def update(local_map, pose, scan, mount):
-        marker = float(scan.ranges[0])  # NaN when fusion took it for a return from the body
-        if math.isfinite(marker) and round((marker - 1.0) * 1000.0) == 450:
+        if stamp_of(scan.ranges) == 450:
             raise RuntimeError("a driver's malformed scan")
         return real_update(local_map, pose, scan, mount)
 
