@@ -36,6 +36,7 @@ docs/results/mutation_blind.json after every mutant, so an interrupted run keeps
     .venv/bin/python tools/mutation_blind.py --list blind14 ...  # the fourteenth round (session 19)
     .venv/bin/python tools/mutation_blind.py --list blind15 ...  # the fifteenth round (session 19)
     .venv/bin/python tools/mutation_blind.py --list blind16 ...  # the sixteenth round (session 20)
+    .venv/bin/python tools/mutation_blind.py --list blind17 ...  # the seventeenth round (session 20)
 """
 
 from __future__ import annotations
@@ -89,7 +90,9 @@ LISTS = {"blind": ("mutants_blind", "mutation_blind.json"), "blind2": ("mutants_
          # the fifteenth round (session 19): core and navigator path, written blind by a helper
          "blind15": ("mutants_blind15", "mutation_blind15.json"),
          # the sixteenth round (session 20): core and navigator path, written blind by a helper
-         "blind16": ("mutants_blind16", "mutation_blind16.json")}
+         "blind16": ("mutants_blind16", "mutation_blind16.json"),
+         # the seventeenth round (session 20): core and navigator path, written blind by a helper
+         "blind17": ("mutants_blind17", "mutation_blind17.json")}
 LIST_NAME = "blind"
 
 
