@@ -4,8 +4,10 @@
 # default: 20 runs of test/ros/test_ros_faults.py, then 20 of test/ros/test_ros_closed_loop.py,
 # no CPU hogs (the machine's own load), nice 5. --hogs K starts K busy loops (`yes > /dev/null`)
 # for the whole series, killed by their PIDs on exit (also on failure and Ctrl-C).
-# Every run's log stays in $LOGS (default out/flaky); --json writes runs, failures, the failing
-# tests and the commit per file. Exit 0 only if every run passed.
+# Every run's log stays in $LOGS (default out/flaky), and a failed run's pytest temporary
+# directory too ($LOGS/<file>.run<i>.tmp: the bags and node logs a failure leaves; removed when
+# the run passed); --json writes runs, failures, the failing tests and the commit per file.
+# Exit 0 only if every run passed.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 HOGS=0 NICE=5 JSON=""
@@ -41,8 +43,9 @@ for test in "${TESTS[@]}"; do
         start=$SECONDS
         nice -n "$NICE" env -u ROS_STATIC_PEERS -u ROS_LOCALHOST_ONLY -u RMW_IMPLEMENTATION \
             FASTDDS_BUILTIN_TRANSPORTS=SHM ROS_AUTOMATIC_DISCOVERY_RANGE=SYSTEM_DEFAULT \
-            .venv/bin/python -m pytest -q -p no:cacheprovider -rf "$test" > "$log" 2>&1
+            .venv/bin/python -m pytest -q -p no:cacheprovider -rf --basetemp "$LOGS/$name.run$i.tmp" "$test" > "$log" 2>&1
         rc=$?
+        ((rc == 0)) && rm -rf "$LOGS/$name.run$i.tmp"
         failing=$(grep -oE '^FAILED [^ ]+' "$log" | cut -d' ' -f2 | tr '\n' ' ')
         ((rc == 0)) || failed=$((failed + 1))
         printf '%s\t%d\t%d\t%d\t%s\n' "$name" "$i" "$rc" $((SECONDS - start)) "$failing" >> "$summary"
