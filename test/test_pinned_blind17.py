@@ -1,0 +1,59 @@
+"""Regression tests for the seventeenth blind mutation round (tools/mutants_blind17.py,
+docs/results/mutation_blind17.json).
+
+The list was committed (e440394, cherry-picked as c28acfb) by a helper who read nothing under
+test/; the round ran on a detached copy of that commit while this file was written in the main
+tree. Each test asserts a property a docstring or comment states and fails on the named mutant.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from uge_mpc_ros.actuator import ActuatorModel
+from uge_mpc_ros.dynamics import VehicleConfig
+from uge_mpc_ros.lidar import LidarConfig, simulate_scan
+from uge_mpc_ros.world import World
+
+
+class TestSpeedCapBothWays:
+    """b17_actuator_cap_reverse_unbounded: ``ActuatorModel.cap_speed`` promises |speed| <= cap
+    "in every projected sequence"; a truck that may reverse kept its whole reverse range under
+    the cap (the goal-approach cap of a plan that backs towards the goal)."""
+
+    def test_a_reversing_plan_is_held_to_the_cap_too(self):
+        vehicle = VehicleConfig(allow_reverse=True, v_min=-1.5)
+        model = ActuatorModel(vehicle, 0.05, hold=2)
+        model.cap_speed(0.5)
+        controls = np.zeros((4, 40, 2))
+        controls[..., 0] = np.linspace(-3.0, 3.0, 4)[:, None]  # full reverse .. full ahead
+        speeds = model.project(controls)[..., 0]
+        assert speeds.min() == -0.5 and speeds.max() == 0.5
+        model.cap_speed(None)
+        assert model.project(controls)[..., 0].min() < -0.5  # the vehicle's own range again
+
+
+def half_annulus(start: float, inner: float = 3.99, outer: float = 5.0) -> list[list[float]]:
+    angles = np.linspace(start, start + math.pi, 361)
+    return ([[inner * math.cos(a), inner * math.sin(a)] for a in angles]
+            + [[outer * math.cos(a), outer * math.sin(a)] for a in angles[::-1]])
+
+
+class TestNoisyHitsStayWithinRange:
+    """b17_lidar_noise_above_range_max: ``simulate_scan``'s noise is "on true hits only; a noisy
+    hit stays a hit, within the limits". Clipped below only, a hit near range_max read beyond it,
+    which the map takes for no return (it clears the cells up to range_max)."""
+
+    def test_a_wall_just_inside_range_max_is_seen_in_every_beam(self):
+        config = LidarConfig(num_beams=90, range_max=4.0, noise_std=0.05, mount_x=0.0)
+        # an annulus from 3.99 m to 5 m round the sensor (two halves): every beam hits 1 cm inside range_max
+        world = World.from_dict({"name": "ring", "bounds": [-6.0, -6.0, 6.0, 6.0], "start": [0.0, 0.0, 0.0],
+                                 "goals": [[1.0, 0.0]],
+                                 "obstacles": {"circles": [], "polygons": [half_annulus(0.0), half_annulus(math.pi)]}})
+        clean = simulate_scan(world, np.zeros(3), LidarConfig(num_beams=90, range_max=4.0, mount_x=0.0))
+        assert np.isfinite(clean).all() and np.allclose(clean, 3.99, atol=1e-3)
+        noisy = simulate_scan(world, np.zeros(3), config, np.random.default_rng(11))
+        assert np.isfinite(noisy).all() and noisy.max() <= 4.0
+        assert (noisy == 4.0).sum() >= 20  # about 42 % of the beams drew noise beyond the limit
