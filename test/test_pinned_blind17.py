@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from uge_mpc_ros.actuator import ActuatorModel
+from uge_mpc_ros.bench.runner import RESULTS_FILE, load_results, run_trials
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.lidar import LidarConfig, simulate_scan
 from uge_mpc_ros.world import World
@@ -57,3 +58,25 @@ class TestNoisyHitsStayWithinRange:
         noisy = simulate_scan(world, np.zeros(3), config, np.random.default_rng(11))
         assert np.isfinite(noisy).all() and noisy.max() <= 4.0
         assert (noisy == 4.0).sum() >= 20  # about 42 % of the beams drew noise beyond the limit
+
+
+def _trial(spec: dict) -> dict:
+    return {**spec, "success": True}
+
+
+class TestResumeKeepsThisRunsMeta:
+    """b17_runner_resume_meta_old_wins: on ``--resume`` the results file's meta is this run's
+    (its command, its trial count, its code version: what the report says produced the file),
+    with the first run's start time; the settings were checked equal before. The file's old
+    values won with the mutant, so a resumed file named the command and code of the first run."""
+
+    def test_the_resumed_file_names_this_runs_command_and_code(self, tmp_path):
+        first = {"command": "bench mpc --runs 1", "code": "aaaa", "runs": 1, "budget": 512}
+        run_trials([{"seed": 0}], _trial, tmp_path, ["seed"], dict(first))
+        started = load_results(tmp_path / RESULTS_FILE)["meta"]["started"]
+        second = {"command": "bench mpc --runs 2 --resume", "code": "bbbb", "runs": 2, "budget": 512}
+        data = run_trials([{"seed": 0}, {"seed": 1}], _trial, tmp_path, ["seed"], dict(second), resume=True)
+        meta = load_results(tmp_path / RESULTS_FILE)["meta"]
+        assert [t["seed"] for t in data["trials"]] == [0, 1]
+        assert (meta["command"], meta["code"], meta["runs"]) == (second["command"], "bbbb", 2)
+        assert meta["started"] == started
