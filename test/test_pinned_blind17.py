@@ -16,6 +16,9 @@ from uge_mpc_ros.actuator import ActuatorModel
 from uge_mpc_ros.bench.runner import RESULTS_FILE, load_results, run_trials
 from uge_mpc_ros.dynamics import VehicleConfig
 from uge_mpc_ros.lidar import LidarConfig, simulate_scan
+from uge_mpc_ros.navigator import Navigator, Scan
+from uge_mpc_ros.odometry import OdometryTracker
+from uge_mpc_ros.ros.params import default_values, settings_from_values
 from uge_mpc_ros.world import World
 
 
@@ -80,3 +83,52 @@ class TestResumeKeepsThisRunsMeta:
         assert [t["seed"] for t in data["trials"]] == [0, 1]
         assert (meta["command"], meta["code"], meta["runs"]) == (second["command"], "bbbb", 2)
         assert meta["started"] == started
+
+
+MS = 1_000_000
+
+
+class TestAStopEndsAtZero:
+    """b17_feasible_step_residue_kept: ``feasible_step`` snaps "a stop ends at 0.0, not at a
+    rounding residue"; with a snap at 1e-18 braking 4 m/s at 4 m/s^2 in 0.1 s steps ended at a
+    few 1e-16 m/s, published as a speed that is not zero (a truck that never reports stopped)."""
+
+    def test_braking_to_a_stop_in_steps_ends_at_exactly_zero(self):
+        model = ActuatorModel(VehicleConfig(max_decel=4.0), 0.05, hold=2)
+        command, speeds = np.array([4.0, 0.0]), []
+        for _ in range(12):
+            command = model.feasible_step(command, np.zeros(2), 0.1)
+            speeds.append(float(command[0]))
+        # 4.0 - 10 x 0.4 in floating point is 6e-16, not 0: the tenth step must say stopped
+        assert speeds[9] == 0.0 and all(v == 0.0 or v > 1e-9 for v in speeds), speeds
+
+
+class TestNoPoseAtAPendingJumpsStamp:
+    """b17_odom_pose_at_jump_stamp: ``pose_at`` answers nothing from the first message of a jump
+    not yet decided on ("the vehicle may have been moved"); at exactly that stamp the mutant held
+    the old pose, so a scan stamped with the jump message was fused at the old place."""
+
+    def test_the_jump_messages_own_stamp_has_no_pose_until_it_is_decided(self):
+        track = OdometryTracker()
+        for t in (0, 50, 100):
+            track.accept(t * MS, np.array([0.001 * t, 0.0, 0.0]))
+        track.accept(150 * MS, np.array([20.0, 0.0, 0.0]))  # 20 m in 50 ms: a jump, pending
+        assert track.jump_pending_since == 150 * MS
+        assert track.pose_at(149 * MS, hold_ns=100 * MS) is not None
+        assert track.pose_at(150 * MS, hold_ns=100 * MS) is None
+
+
+class TestExtrapolationFollowsAReversingTruck:
+    """b17_gate_extrapolation_reverse_forward: a scan stamped after the newest odometry is placed
+    on the arc the truck was driving, at its velocity, which is negative when reversing; always
+    forward, the mutant put a reversing truck's scan ahead of where it was."""
+
+    def test_an_instantaneous_scan_after_the_newest_odometry_is_placed_behind(self):
+        gate = Navigator(settings_from_values(default_values())).gate
+        gate.on_odom(0, np.array([1.0, 0.0, 0.0]))
+        gate.on_odom(100 * MS, np.array([0.9, 0.0, 0.0]))  # backing at 1 m/s, heading +x
+        ranges = np.full(360, np.inf)
+        ranges[0] = 2.0
+        gate.on_scan(150 * MS, Scan(ranges, -math.pi, 2 * math.pi / 360, 0.15, 10.0))
+        ((stamp, _, pose),) = list(gate.take_scans(160 * MS))
+        assert stamp == 150 * MS and np.allclose(pose, [0.85, 0.0, 0.0], atol=1e-9)
