@@ -132,3 +132,21 @@ class TestExtrapolationFollowsAReversingTruck:
         gate.on_scan(150 * MS, Scan(ranges, -math.pi, 2 * math.pi / 360, 0.15, 10.0))
         ((stamp, _, pose),) = list(gate.take_scans(160 * MS))
         assert stamp == 150 * MS and np.allclose(pose, [0.85, 0.0, 0.0], atol=1e-9)
+
+
+class TestAReversingPlanIsNoStandstill:
+    """b17_nav_hold_reverse_plan_standstill: the hold test asks whether the plan moves the truck,
+    |speed| >= _HOLD_SPEED (navigator.py). Without abs(), a plan backing away at 1 m/s after a
+    standstill read as "standing still" and started a recovery instead of driving."""
+
+    def test_after_a_standstill_a_plan_backing_away_drives(self):
+        from uge_mpc_ros.costmap import CircleFootprint, Costmap
+
+        values = {**default_values(), "vehicle.allow_reverse": True, "vehicle.v_min": -1.5}
+        nav = Navigator(settings_from_values(values))
+        nav.set_goal(np.array([-5.0, 0.0]))
+        costmap = Costmap(np.zeros((100, 100), bool), 0.1, (-5.0, -5.0), CircleFootprint((0.0,), 0.3), outside_cost=0.0)
+        nav._still_since_ns = 0  # the truck stood still for the last 5 s (the hold clock)
+        assert nav._hold(5_000 * MS, np.array([0.0, 0.0]), np.zeros(3), costmap) is not None  # a standstill plan: recover
+        nav.recovery.reset()
+        assert nav._hold(5_000 * MS, np.array([-1.0, 0.0]), np.zeros(3), costmap) is None  # it backs away: drive
