@@ -36,3 +36,8 @@ def per_cycle(log: list) -> list[list]:
         else:
             current.append(item)
     return out
+
+
+def hold_back(arrived: list, held: list, late: bool) -> tuple[list, list]:
+    """(delivered now, held back): a late cycle gets nothing, its messages arrive with the next."""
+    return ([], arrived) if late else (held + arrived, [])

@@ -13,7 +13,7 @@ is replaced by the data it would have returned.
 from __future__ import annotations
 
 import numpy as np
-from scripted_inputs import MS, per_cycle, scan_at, stamp_of
+from scripted_inputs import MS, hold_back, per_cycle, scan_at, stamp_of
 
 from uge_mpc_ros.local_map import RollingCostmap
 from uge_mpc_ros.navigator import Navigator
@@ -57,10 +57,7 @@ def test_replay_fuses_exactly_the_scans_the_node_fused(monkeypatch):
         new = [t for t in range(60, 1000, 20) if previous < t <= now]  # subscribed at 60 ms
         if k == 3:
             new = new[2:]  # the two oldest lost on the way to the node (the recorder has them)
-        if k == 5:
-            held, new = new, []
-        else:
-            new, held = held + new, []
+        new, held = hold_back(new, held, late=k == 5)
         for t in new:
             node.on_scan(t * MS, scan_at(t))
         previous = now

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pytest
-from scripted_inputs import MS, per_cycle, scan_at, stamp_of
+from scripted_inputs import MS, hold_back, per_cycle, scan_at, stamp_of
 
 from uge_mpc_ros.input_gate import MAX_RECORDED_STAMPS, InputGate
 from uge_mpc_ros.navigator import Navigator
@@ -95,10 +95,7 @@ def run_node(script: Script, log: list) -> tuple[replay.BagData, list, list]:
         for t, pose in due:
             node.on_odom(t * MS, pose, script.odom_frames.get(t, "odom"))
         new = [t for t in script.scan_ms if previous < t <= now and t not in script.lost_scans]
-        if k == script.held_cycle:
-            held, new = new, []
-        else:
-            new, held = held + new, []
+        new, held = hold_back(new, held, late=k == script.held_cycle)
         for t in new:
             node.on_scan(t * MS, scan_at(t))
         previous = now

@@ -1,8 +1,8 @@
 """Offline, deterministic replay of a bag through the same :class:`Navigator` the node runs.
 
 With the controller's own diagnostics in the bag, every recorded cycle is re-run at its
-recorded time on exactly the odometry it was offered and the scans it fused (their stamps are
-in the diagnostics; a bag of an older node, counts only: the odometry up to the cycle's stamp and
+recorded time on exactly the odometry and scans its input gate was given (their stamps are in
+the diagnostics; a bag of an older node, counts only: the odometry up to the cycle's stamp and
 the newest scans) and with the parameter values the node had applied (``~/config``): the same
 method and seed give the recorded commands again. A bag without them (another driver, another
 controller) is replayed on a fixed-rate grid from the first odometry, compared with the nearest
@@ -576,7 +576,7 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
 class _Feed:
     """One topic's messages of the bag (stamp first, in stamp order), handed to the cycles.
 
-    A record of the node since issue 15 names what was given to its input gate since the
+    A cycle record of a node since session 20 names what was given to its input gate since the
     previous cycle: the stamps in arrival order (``<key>_ns``: each given once, a repeated stamp
     takes the next message with it, one the bag lacks is counted), or after a flood the stamp
     range (``<key>_span_ns``). Else (an older record, the grid): every message up to the stamp.
