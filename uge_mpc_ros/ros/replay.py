@@ -536,12 +536,9 @@ def replay_bag(path: str | Path, method: str | None = None, overrides: dict[str,
         record = data.cycles[k] if use_recorded else {}
         for ns, pose in odom_feed.for_cycle(record, "odom_offered", odom_until):
             nav.on_odom(ns, pose, data.odom_frames.get(ns, ""))
-        scans_given = scan_feed.for_cycle(record, "scans_offered", scan_until)
-        if "scans_offered_ns" not in record and "scans_offered_span_ns" not in record and fused is not None:
-            # an older node's record (counts only): the newest ``scans_fused`` up to its scan stamp
-            # (older ones in the bag arrived before the node had subscribed, never reaching its map)
-            scans_given = scans_given[len(scans_given) - fused:] if fused else []
-        for scan in scans_given:
+        # an older node's record (counts only): the newest ``scans_fused`` up to its scan stamp
+        # (older ones in the bag arrived before the node had subscribed, never reaching its map)
+        for scan in scan_feed.for_cycle(record, "scans_offered", scan_until, newest=fused):
             previous = last_mount.get(scan[1].frame, ...)
             if previous is not ... and scan[1].mount != previous:
                 nav.map.clear()  # what this LiDAR fused with its previous mount is void (as on the node)
@@ -592,14 +589,16 @@ class _Feed:
             self._by_stamp.setdefault(item[0], []).append(item)
         self._used: dict[int, int] = {}
         self.missing, self.first_missing = 0, -1
-        named = [ns for r in records for ns in r.get(f"{key}_ns", [])]
-        found = sum(ns in self._by_stamp for ns in set(named))
-        self.by_stamp = 2 * found >= len(set(named))
+        named = {ns for r in records for ns in r.get(f"{key}_ns", [])}
+        found = sum(ns in self._by_stamp for ns in named)
+        self.by_stamp = 2 * found >= len(named)
         if not self.by_stamp:
-            notes.append(f"the bag holds {found} of the {len(set(named))} stamps of {what} the node's records name "
+            notes.append(f"the bag holds {found} of the {len(named)} stamps of {what} the node's records name "
                          f"(recorded from another source?): given by time, as for an older node's bag")
 
-    def for_cycle(self, record: dict, key: str, until_ns: int) -> list:
+    def for_cycle(self, record: dict, key: str, until_ns: int, newest: int | None = None) -> list:
+        """This cycle's messages; ``newest``: of an older record's count rule, only the newest
+        that many of those up to ``until_ns``."""
         if self.by_stamp and f"{key}_ns" in record:
             return self._named(record[f"{key}_ns"])
         if self.by_stamp and f"{key}_span_ns" in record and len(record[f"{key}_span_ns"]) == 3:
@@ -609,6 +608,8 @@ class _Feed:
             return out
         first = self._next
         self._advance(until_ns)
+        if newest is not None:
+            first = max(first, self._next - newest)
         return self.items[first:self._next]
 
     def _named(self, stamps: list[int]) -> list:
